@@ -1,0 +1,8 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace sortie::cli {
+int run_command(const std::vector<std::string>& args);
+int catalog_command(const std::vector<std::string>& args);
+}  // namespace sortie::cli
