@@ -11,6 +11,10 @@ endif()
 
 option(SORTIE_WERROR "Treat warnings as errors" ON)
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC PR 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 if(SORTIE_WERROR)
   add_compile_options(-Werror)
 endif()

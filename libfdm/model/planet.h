@@ -8,11 +8,11 @@ namespace sortie {
 enum class GravityModel { kStandard = 0, kWgs84J2 = 1 };  // simulation/gravity-model values
 
 struct Planet {
-  double semimajor_ft = 0.0;     // a [ft]
-  double semiminor_ft = 0.0;     // b [ft]
-  double rotation_rad_s = 0.0;   // omega [rad/s]
-  double gm_ft3_s2 = 0.0;        // GM [ft^3/s^2]
-  double j2 = 0.0;               // [-]
+  double semimajor_ft = 0.0;    // a [ft]
+  double semiminor_ft = 0.0;    // b [ft]
+  double rotation_rad_s = 0.0;  // omega [rad/s]
+  double gm_ft3_s2 = 0.0;       // GM [ft^3/s^2]
+  double j2 = 0.0;              // [-]
   GravityModel default_gravity = GravityModel::kWgs84J2;
 };
 

@@ -55,6 +55,7 @@ constexpr std::array kUnitTable = {
     // Mass and weight
     SORTIE_PAIR("LBS", "KG", kLbsToKg),
     SORTIE_PAIR("SLUG", "KG", kSlugToKg),
+    SORTIE_PAIR("SLUG", "LBS", 32.174049),  // JSBSim's slugtolb
     // Moments of inertia
     SORTIE_PAIR("SLUG*FT2", "KG*M2", 1.35594),
     // Angles and rates

@@ -1,0 +1,129 @@
+#include "libfdm/model/geodesy.h"
+
+#include <cmath>
+
+namespace sortie {
+
+namespace {
+
+// FGLocation's ellipse terms: ec = b/a, e2 = 1 - ec^2, c = a e2.
+struct Ellipse {
+  double a, ec, ec2, e2, c;
+};
+
+Ellipse ellipse_of(const Planet& p) {
+  Ellipse e{};
+  e.a = p.semimajor_ft;
+  e.ec = p.semiminor_ft / e.a;
+  e.ec2 = e.ec * e.ec;
+  e.e2 = 1.0 - e.ec2;
+  e.c = e.a * e.e2;
+  return e;
+}
+
+double rxy_of(const Eigen::Vector3d& r) { return std::sqrt(r.x() * r.x() + r.y() * r.y()); }
+
+}  // namespace
+
+Eigen::Vector3d geodetic_to_ecef(const Geodetic& g, const Planet& p) {
+  const Ellipse e = ellipse_of(p);
+  const double slat = std::sin(g.lat_rad);
+  const double clat = std::cos(g.lat_rad);
+  const double rn = e.a / std::sqrt(1.0 - e.e2 * slat * slat);
+  return {(rn + g.h_ft) * clat * std::cos(g.lon_rad), (rn + g.h_ft) * clat * std::sin(g.lon_rad),
+          ((1 - e.e2) * rn + g.h_ft) * slat};
+}
+
+double ecef_longitude(const Eigen::Vector3d& r) {
+  if (r.x() == 0.0 && r.y() == 0.0) return 0.0;
+  return std::atan2(r.y(), r.x());
+}
+
+double geocentric_latitude(const Eigen::Vector3d& r) {
+  const double rxy = rxy_of(r);
+  if (rxy == 0.0 && r.z() == 0.0) return 0.0;
+  return std::atan2(r.z(), rxy);
+}
+
+// Fukushima (2006), "Transformation from Cartesian to geodetic coordinates accelerated by
+// Halley's method", one iteration, arranged as JSBSim arranges it so the round-off matches.
+Geodetic ecef_to_geodetic(const Eigen::Vector3d& r, const Planet& p) {
+  const Ellipse e = ellipse_of(p);
+  const double rxy = rxy_of(r);
+  const double s0 = std::fabs(r.z());
+  const double zc = e.ec * s0;
+  const double c0 = e.ec * rxy;
+  const double c02 = c0 * c0;
+  const double s02 = s0 * s0;
+  const double a02 = c02 + s02;
+  const double a0 = std::sqrt(a02);
+  const double a03 = a02 * a0;
+  double s1 = zc * a03 + e.c * s02 * s0;
+  const double c1 = rxy * a03 - e.c * c02 * c0;
+  const double cs0c0 = e.c * c0 * s0;
+  const double b0 = 1.5 * cs0c0 * ((rxy * s0 - zc * c0) * a0 - cs0c0);
+  s1 = s1 * a03 - b0 * s0;
+  const double cc = e.ec * (c1 * a03 - b0 * c0);
+  const double s12 = s1 * s1;
+  const double cc2 = cc * cc;
+  Geodetic g;
+  g.lat_rad = (r.z() >= 0.0 ? 1.0 : -1.0) * std::atan(s1 / cc);
+  g.lon_rad = ecef_longitude(r);
+  g.h_ft = (rxy * cc + s0 * s1 - e.a * std::sqrt(e.ec2 * s12 + cc2)) / std::sqrt(s12 + cc2);
+  return g;
+}
+
+Eigen::Vector3d geocentric_to_ecef(double lat_gc_rad, double lon_rad, double radius_ft) {
+  const double slat = std::sin(lat_gc_rad), clat = std::cos(lat_gc_rad);
+  const double slon = std::sin(lon_rad), clon = std::cos(lon_rad);
+  return {radius_ft * clat * clon, radius_ft * clat * slon, radius_ft * slat};
+}
+
+Eigen::Matrix3d ned_to_ecef_geocentric(double lat_gc_rad, double lon_rad) {
+  const double slat = std::sin(lat_gc_rad), clat = std::cos(lat_gc_rad);
+  const double slon = std::sin(lon_rad), clon = std::cos(lon_rad);
+  Eigen::Matrix3d ecef_to_ned;
+  ecef_to_ned << -clon * slat, -slon * slat, clat,  //
+      -slon, clon, 0.0,                             //
+      -clon * clat, -slon * clat, -slat;
+  return ecef_to_ned.transpose();
+}
+
+// Built from the direction cosines of the position vector, as FGLocation does (not from atan2
+// and sin/cos of the angle), so that the matrix matches JSBSim's to round-off.
+Eigen::Matrix3d ned_to_ecef(const Eigen::Vector3d& r, const Planet&) {
+  const double radius = r.norm();
+  const double rxy = rxy_of(r);
+  const double slon = rxy == 0.0 ? 0.0 : r.y() / rxy;
+  const double clon = rxy == 0.0 ? 1.0 : r.x() / rxy;
+  const double slat = radius == 0.0 ? 0.0 : r.z() / radius;
+  const double clat = radius == 0.0 ? 1.0 : rxy / radius;
+  Eigen::Matrix3d ecef_to_ned;
+  ecef_to_ned << -clon * slat, -slon * slat, clat,  //
+      -slon, clon, 0.0,                             //
+      -clon * clat, -slon * clat, -slat;
+  return ecef_to_ned.transpose();
+}
+
+double sea_level_radius(const Eigen::Vector3d& r, const Planet& p) {
+  const Ellipse e = ellipse_of(p);
+  const double s = std::sin(ecef_to_geodetic(r, p).lat_rad);
+  return e.a / std::sqrt(1 + e.e2 * s * s / e.ec2);
+}
+
+double earth_position_angle(double t_s, const Planet& p, double epa0_rad) {
+  return epa0_rad + p.rotation_rad_s * t_s;
+}
+
+Eigen::Matrix3d eci_to_ecef(double epa_rad) {
+  const double c = std::cos(epa_rad), s = std::sin(epa_rad);
+  Eigen::Matrix3d m;
+  m << c, s, 0.0,  //
+      -s, c, 0.0,  //
+      0.0, 0.0, 1.0;
+  return m;
+}
+
+Eigen::Matrix3d ecef_to_eci(double epa_rad) { return eci_to_ecef(epa_rad).transpose(); }
+
+}  // namespace sortie

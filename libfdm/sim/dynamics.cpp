@@ -1,0 +1,430 @@
+#include "libfdm/sim/dynamics.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "libfdm/model/geodesy.h"
+#include "libfdm/model/gravity.h"
+#include "libfdm/sim/environment_stage.h"
+#include "libfdm/sim/frames.h"
+
+namespace sortie {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr double kSlugToLb = 32.174049;  // JSBSim's slugtolb
+constexpr double kInchToFt = 1.0 / 12.0;
+constexpr double kFpsToKts = 1.0 / 1.68781;
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+// Frames that several stages share, computed once per evaluation.
+struct Frames {
+  Matrix3d Ti2b, Tb2i, Tec2i, Ti2ec, Tl2ec, Tec2l, Tl2b, Tb2l, Tec2b, Tb2ec, Tw2b, Tb2w;
+  Vector3d r_ecef, uvw, pqr, omega;
+};
+
+void set3(std::vector<double>& v, PropId a, PropId b, PropId c, const Vector3d& x) {
+  v[a] = x[0];
+  v[b] = x[1];
+  v[c] = x[2];
+}
+
+Vector3d get3(const std::vector<double>& v, PropId a, PropId b, PropId c) {
+  return {v[a], v[b], v[c]};
+}
+
+// Structural [in] (x aft, y right, z up) to body [ft] relative to the CG.
+Vector3d structural_to_body(const Vector3d& r_in, const Vector3d& cg_in) {
+  return {-(r_in[0] - cg_in[0]) * kInchToFt, (r_in[1] - cg_in[1]) * kInchToFt,
+          -(r_in[2] - cg_in[2]) * kInchToFt};
+}
+
+Frames compute_frames(const Model& m, const State& s) {
+  Frames f;
+  f.omega = {0.0, 0.0, m.planet.rotation_rad_s};
+  f.Ti2ec = eci_to_ecef(s.x.epa);
+  f.Tec2i = f.Ti2ec.transpose();
+  f.r_ecef = f.Ti2ec * s.x.r_eci;
+  f.Tl2ec = ned_to_ecef(f.r_ecef, m.planet);
+  f.Tec2l = f.Tl2ec.transpose();
+  f.Ti2b = quat_to_matrix(s.x.q_i2b);
+  f.Tb2i = f.Ti2b.transpose();
+  f.Tl2b = f.Ti2b * (f.Tec2i * f.Tl2ec);
+  f.Tb2l = f.Tl2b.transpose();
+  f.Tec2b = f.Ti2b * f.Tec2i;
+  f.Tb2ec = f.Tec2b.transpose();
+  f.uvw = f.Ti2b * (s.x.v_eci - f.omega.cross(s.x.r_eci));
+  f.pqr = s.x.w_bi - f.Ti2b * f.omega;
+  return f;
+}
+
+void publish_position(const Model& m, const Frames& f, State& s) {
+  const CoreSlots& k = m.s;
+  auto& v = s.v;
+  const Geodetic g = ecef_to_geodetic(f.r_ecef, m.planet);
+  const double lat_gc = geocentric_latitude(f.r_ecef);
+  const double radius = f.r_ecef.norm();
+  v[k.h_sl] = g.h_ft;
+  v[k.h_sl_m] = g.h_ft * 0.3048;
+  v[k.lat_gc_rad] = lat_gc;
+  v[k.lat_gc_deg] = lat_gc * kRadToDeg;
+  v[k.lon_rad] = g.lon_rad;
+  v[k.lon_deg] = g.lon_rad * kRadToDeg;
+  v[k.lat_geod_rad] = g.lat_rad;
+  v[k.lat_geod_deg] = g.lat_rad * kRadToDeg;
+  v[k.geod_alt_ft] = g.h_ft;
+  v[k.geod_alt_km] = g.h_ft * 0.0003048;
+  v[k.h_agl] = g.h_ft - v[k.terrain_elev];
+  v[k.h_agl_km] = v[k.h_agl] * 0.0003048;
+  v[k.radius] = radius;
+  v[k.sl_radius] = sea_level_radius(f.r_ecef, m.planet);
+  v[k.terrain_radius] = v[k.sl_radius] + v[k.terrain_elev];
+  v[k.epa] = s.x.epa;
+  set3(v, k.eci_x, k.eci_y, k.eci_z, s.x.r_eci);
+  set3(v, k.ecef_x, k.ecef_y, k.ecef_z, f.r_ecef);
+}
+
+void publish_attitude_and_velocity(const Model& m, const Frames& f, State& s) {
+  const CoreSlots& k = m.s;
+  auto& v = s.v;
+  const Vector3d euler = matrix_to_euler(f.Tl2b);
+  v[k.phi] = v[k.roll] = euler[0];
+  v[k.theta] = v[k.pitch] = euler[1];
+  v[k.psi] = v[k.heading] = euler[2];
+  v[k.phi_deg] = euler[0] * kRadToDeg;
+  v[k.theta_deg] = euler[1] * kRadToDeg;
+  v[k.psi_deg] = euler[2] * kRadToDeg;
+  set3(v, k.u, k.v, k.w, f.uvw);
+  set3(v, k.p, k.q, k.r, f.pqr);
+  set3(v, k.pi, k.qi, k.ri, s.x.w_bi);
+  const Vector3d ned = f.Tb2l * f.uvw;
+  set3(v, k.v_north, k.v_east, k.v_down, ned);
+  v[k.hdot] = -ned[2];
+  v[k.ned_vmag] = ned.norm();
+  set3(v, k.eci_vx, k.eci_vy, k.eci_vz, s.x.v_eci);
+  v[k.eci_vmag] = s.x.v_eci.norm();
+  set3(v, k.ecef_vx, k.ecef_vy, k.ecef_vz, f.Tb2ec * f.uvw);
+  const Eigen::Vector4d ql = matrix_to_quat(f.Tl2b), qe = matrix_to_quat(f.Tec2b);
+  for (int i = 0; i < 4; ++i) {
+    v[k.q_eci1 + i] = s.x.q_i2b[i];
+    v[k.q_loc1 + i] = ql[i];
+    v[k.q_ecef1 + i] = qe[i];
+  }
+  const Vector3d vrp_body =
+      structural_to_body(get3(v, k.vrp_x, k.vrp_y, k.vrp_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
+  const Vector3d r_vrp = f.r_ecef + f.Tl2ec * (f.Tb2l * vrp_body);
+  v[k.vrp_lat] = geocentric_latitude(r_vrp) * kRadToDeg;
+  v[k.vrp_lon] = std::atan2(r_vrp[1], r_vrp[0]) * kRadToDeg;
+  v[k.vrp_radius] = r_vrp.norm();
+}
+
+// JSBSim's FGAuxiliary: air-relative velocity, angles, dynamic pressure, airspeeds, load factors.
+void auxiliary(const Model& m, const Frames& f, State& s, Frames& out) {
+  const CoreSlots& k = m.s;
+  auto& v = s.v;
+  const double cphi = std::cos(v[k.phi]), sphi = std::sin(v[k.phi]);
+  const double cth = std::cos(v[k.theta]), sth = std::sin(v[k.theta]);
+  v[k.thetadot] = f.pqr[1] * cphi - f.pqr[2] * sphi;
+  if (cth != 0.0) {
+    v[k.psidot] = (f.pqr[1] * sphi + f.pqr[2] * cphi) / cth;
+    v[k.phidot] = f.pqr[0] + v[k.psidot] * sth;
+  }
+  const Vector3d wind = get3(v, k.total_wind_north, k.total_wind_east, k.total_wind_down);
+  const Vector3d aero_uvw = f.uvw - f.Tl2b * wind;
+  set3(v, k.p_aero, k.q_aero, k.r_aero, f.pqr);
+  set3(v, k.u_aero, k.v_aero, k.w_aero, aero_uvw);
+  // Accelerations of the previous evaluation, as JSBSim's auxiliary sees them.
+  const Vector3d uvw_dot = get3(v, k.udot, k.vdot, k.wdot);
+  const double u2 = aero_uvw[0] * aero_uvw[0], v2 = aero_uvw[1] * aero_uvw[1];
+  const double w2 = aero_uvw[2] * aero_uvw[2];
+  const double mUW = u2 + w2, vt2 = mUW + v2, vt = std::sqrt(vt2);
+  double alpha = 0.0, beta = 0.0, adot = 0.0, bdot = 0.0;
+  if (vt > 0.001) {
+    beta = std::atan2(aero_uvw[1], std::sqrt(mUW));
+    if (mUW >= 1e-6) {
+      alpha = std::atan2(aero_uvw[2], aero_uvw[0]);
+      const double vtdot = aero_uvw.dot(uvw_dot) / vt;
+      adot = (aero_uvw[0] * uvw_dot[2] - aero_uvw[2] * uvw_dot[0]) / mUW;
+      bdot = (uvw_dot[1] * vt - aero_uvw[1] * vtdot) / (vt * std::sqrt(mUW));
+    }
+  }
+  const double ca = std::cos(alpha), sa = std::sin(alpha);
+  const double cb = std::cos(beta), sb = std::sin(beta);
+  out.Tw2b << ca * cb, -ca * sb, -sa, sb, cb, 0.0, sa * cb, -sa * sb, ca;
+  out.Tb2w = out.Tw2b.transpose();
+  v[k.alpha] = alpha;
+  v[k.beta] = beta;
+  v[k.alpha_deg] = alpha * kRadToDeg;
+  v[k.beta_deg] = beta * kRadToDeg;
+  v[k.mag_beta] = std::abs(beta);
+  v[k.mag_beta_deg] = std::abs(beta) * kRadToDeg;
+  v[k.alphadot] = adot;
+  v[k.betadot] = bdot;
+  v[k.alphadot_deg] = adot * kRadToDeg;
+  v[k.betadot_deg] = bdot * kRadToDeg;
+  v[k.vt] = v[k.vtrue_fps] = vt;
+  v[k.vtrue_kts] = vt * kFpsToKts;
+  const double half_rho = 0.5 * v[k.rho];
+  v[k.qbar] = half_rho * vt2;
+  v[k.qbarUW] = half_rho * mUW;
+  v[k.qbarUV] = half_rho * (u2 + v2);
+  v[k.mach] = vt / v[k.a_fps];
+  v[k.machU] = aero_uvw[0] / v[k.a_fps];
+  v[k.Re] = vt * v[k.cbarw] / s.kinematic_viscosity;
+  v[k.bi2vel] = vt > 0.0 ? v[k.bw] / (2.0 * vt) : 0.0;
+  v[k.ci2vel] = vt > 0.0 ? v[k.cbarw] / (2.0 * vt) : 0.0;
+  v[k.qbar_area] = v[k.qbar] * v[k.Sw];
+  const Vector3d ned = get3(v, k.v_north, k.v_east, k.v_down);
+  const double vg = std::sqrt(ned[0] * ned[0] + ned[1] * ned[1]);
+  v[k.vg] = vg;
+  double psigt = std::atan2(ned[1], ned[0]);
+  if (psigt < 0.0) psigt += 2.0 * std::numbers::pi;
+  v[k.psi_gt] = psigt;
+  v[k.gamma] = std::atan2(-ned[2], vg);
+  v[k.gamma_deg] = v[k.gamma] * kRadToDeg;
+  publish_airspeeds(v[k.mach], v[k.P_psf], v[k.T_R], v[k.qbar], m.s, v);
+  v[k.h_b_cg] = v[k.bw] > 0.0 ? v[k.h_agl] / v[k.bw] : 0.0;
+  const Vector3d rp_body =
+      structural_to_body(get3(v, k.rp_x, k.rp_y, k.rp_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
+  const Vector3d vmac = f.Tb2l * rp_body;
+  v[k.h_b_mac] = v[k.bw] > 0.0 ? (v[k.h_agl] - vmac[2]) / v[k.bw] : 0.0;
+}
+
+void mass_properties(const Model& m, State& s, Matrix3d& J) {
+  const CoreSlots& k = m.s;
+  auto& v = s.v;
+  const MassBalance& mb = m.mass;
+  double weight = mb.empty_weight_lbs;
+  Vector3d moment = mb.empty_weight_lbs * mb.cg_empty_in;
+  for (const auto& pm : mb.point_masses) {
+    weight += v[pm.weight];
+    moment += v[pm.weight] * get3(v, pm.x, pm.y, pm.z);
+  }
+  const Vector3d cg = moment / weight;
+  auto parallel_axis = [&](double mass_slug, const Vector3d& r_in) {
+    const Vector3d d = structural_to_body(r_in, cg);
+    const Vector3d sd = mass_slug * d;
+    Matrix3d I;
+    I << sd[1] * d[1] + sd[2] * d[2], -sd[0] * d[1], -sd[0] * d[2], -sd[0] * d[1],
+        sd[0] * d[0] + sd[2] * d[2], -sd[1] * d[2], -sd[0] * d[2], -sd[1] * d[2],
+        sd[0] * d[0] + sd[1] * d[1];
+    return I;
+  };
+  J = mb.J_empty + parallel_axis(mb.empty_weight_lbs / kSlugToLb, mb.cg_empty_in);
+  for (const auto& pm : mb.point_masses)
+    J += pm.inertia + parallel_axis(v[pm.weight] / kSlugToLb, get3(v, pm.x, pm.y, pm.z));
+  v[k.weight] = weight;
+  v[k.mass] = weight / kSlugToLb;
+  v[k.empty_weight] = mb.empty_weight_lbs;
+  set3(v, k.cg_x, k.cg_y, k.cg_z, cg);
+  v[k.ixx] = J(0, 0);
+  v[k.iyy] = J(1, 1);
+  v[k.izz] = J(2, 2);
+  v[k.ixy] = -J(0, 1);
+  v[k.ixz] = -J(0, 2);
+  v[k.iyz] = -J(1, 2);
+  v[k.j_xy] = J(0, 1);
+  v[k.j_xz] = J(0, 2);
+  v[k.j_yx] = J(1, 0);
+  v[k.j_yz] = J(1, 2);
+  v[k.j_zx] = J(2, 0);
+  v[k.j_zy] = J(2, 1);
+}
+
+void run_functions(const std::vector<Function>& fs, State& s) {
+  for (const auto& fn : fs)
+    if (fn.output != kNoProp) s.v[fn.output] = fn.expr.eval(s.v.data(), s.rng);
+}
+
+void flight_control(const Model& m, State& s) {
+  for (const auto& c : m.fcs) {
+    double x = c.expr.eval(s.v.data(), s.rng);
+    if (c.clip) {
+      const double lo = c.clip_min.eval(s.v.data(), s.rng);
+      const double hi = c.clip_max.eval(s.v.data(), s.rng);
+      x = x < lo ? lo : (x > hi ? hi : x);
+    }
+    s.v[c.out] = x;
+    for (PropId o : c.outputs) s.v[o] = x;
+  }
+}
+
+double sum_functions(const std::vector<Function>& fs, State& s) {
+  double total = 0.0;
+  for (const auto& fn : fs) {
+    const double x = fn.expr.eval(s.v.data(), s.rng);
+    if (fn.output != kNoProp) s.v[fn.output] = x;
+    total += x;
+  }
+  return total;
+}
+
+// JSBSim's FGAerodynamics: native axes -> body forces, moments about the CG.
+void aerodynamics(const Model& m, const Frames& f, State& s, Vector3d& F, Vector3d& M) {
+  const CoreSlots& k = m.s;
+  auto& v = s.v;
+  const Aerodynamics& a = m.aero;
+  run_functions(a.functions, s);
+  Vector3d native;
+  for (int i = 0; i < 3; ++i) native[i] = sum_functions(a.force[i], s);
+  Vector3d Fw = Vector3d::Zero();
+  F.setZero();
+  switch (a.force_axes) {
+    case AeroAxes::kBodyXYZ:
+      F = native;
+      Fw = f.Tb2w * F;
+      break;
+    case AeroAxes::kWind:
+      Fw = {-native[0], native[1], -native[2]};
+      F = f.Tw2b * Fw;
+      break;
+    case AeroAxes::kBodyAxialNormal:
+      F = {-native[0], native[1], -native[2]};
+      Fw = f.Tb2w * F;
+      break;
+    case AeroAxes::kStability: {
+      const double ca = std::cos(v[k.alpha]), sa = std::sin(v[k.alpha]);
+      Matrix3d Ts2b;
+      Ts2b << ca, 0.0, -sa, 0.0, 1.0, 0.0, sa, 0.0, ca;
+      F = Ts2b * Vector3d(-native[0], native[1], -native[2]);
+      Fw = f.Tb2w * F;
+      break;
+    }
+  }
+  Vector3d Mn;
+  for (int i = 0; i < 3; ++i) Mn[i] = sum_functions(a.moment[i], s);
+  Vector3d Mmrc = Mn;
+  if (a.moment_axes == MomentAxes::kStability) {
+    const double ca = std::cos(v[k.alpha]), sa = std::sin(v[k.alpha]);
+    Matrix3d Ts2b;
+    Ts2b << ca, 0.0, -sa, 0.0, 1.0, 0.0, sa, 0.0, ca;
+    Mmrc = Ts2b * Mn;
+  } else if (a.moment_axes == MomentAxes::kWind) {
+    Mmrc = f.Tw2b * Mn;
+  }
+  const Vector3d rp =
+      structural_to_body(get3(v, k.rp_x, k.rp_y, k.rp_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
+  M = Mmrc + rp.cross(F);
+  set3(v, k.l_mrc, k.m_mrc, k.n_mrc, Mmrc);
+  set3(v, k.fbx_aero, k.fby_aero, k.fbz_aero, F);
+  set3(v, k.fwx_aero, k.fwy_aero, k.fwz_aero, Fw);
+  set3(v, k.l_aero, k.m_aero, k.n_aero, M);
+  const double ca = std::cos(v[k.alpha]), sa = std::sin(v[k.alpha]);
+  set3(v, k.fsx_aero, k.fsy_aero, k.fsz_aero,
+       Vector3d(ca * F[0] + sa * F[2], F[1], -sa * F[0] + ca * F[2]));
+  v[k.lod] = Fw[0] != 0.0 ? -Fw[2] / -Fw[0] : 0.0;
+}
+
+void external_reactions(const Model& m, const Frames& f, State& s, Vector3d& F, Vector3d& M) {
+  const CoreSlots& k = m.s;
+  auto& v = s.v;
+  F.setZero();
+  M.setZero();
+  const Vector3d cg = get3(v, k.cg_x, k.cg_y, k.cg_z);
+  for (const auto& e : m.external) {
+    const double mag = e.magnitude.eval(v.data(), s.rng);
+    if (e.magnitude_out != kNoProp) v[e.magnitude_out] = mag;
+    Vector3d dir = get3(v, e.dir_x, e.dir_y, e.dir_z);
+    const double n = dir.norm();
+    if (n > 0.0) dir /= n;
+    Vector3d body = Vector3d::Zero();
+    switch (e.frame) {
+      case ForceFrame::kBody: body = mag * dir; break;
+      case ForceFrame::kWind: body = f.Tw2b * (mag * dir); break;
+      case ForceFrame::kLocal: body = f.Tl2b * (mag * dir); break;
+      case ForceFrame::kInertial: body = f.Ti2b * (mag * dir); break;
+    }
+    if (e.is_moment) {
+      M += body;
+    } else {
+      F += body;
+      M += structural_to_body(get3(v, e.loc_x, e.loc_y, e.loc_z), cg).cross(body);
+    }
+  }
+  set3(v, k.fbx_ext, k.fby_ext, k.fbz_ext, F);
+  set3(v, k.l_ext, k.m_ext, k.n_ext, M);
+}
+
+// JSBSim's FGAccelerations (no ground friction resolution yet).
+void accelerations(const Model& m, const Frames& f, const Matrix3d& J, const Vector3d& F,
+                   Vector3d Mo, const Vector3d& g_ecef, State& s) {
+  const CoreSlots& k = m.s;
+  auto& v = s.v;
+  const double mass = v[k.mass];
+  const Vector3d w = s.x.w_bi;
+  if (v[k.sim_grav_torque] != 0.0) {
+    Vector3d R = f.Ti2b * s.x.r_eci;
+    const double inv_r = 1.0 / R.norm();
+    R *= inv_r;
+    Mo += (3.0 * m.planet.gm_ft3_s2 * inv_r * inv_r * inv_r) * R.cross(J * R);
+  }
+  const Matrix3d Jinv = J.inverse();
+  Vector3d pqri_dot = Jinv * (Mo - w.cross(J * w));
+  Vector3d pqr_dot = pqri_dot + w.cross(f.Ti2b * f.omega);
+  const Vector3d body_accel = F / mass;
+  set3(v, k.body_ax, k.body_ay, k.body_az, body_accel);
+  Vector3d uvw_dot = body_accel - (f.pqr + 2.0 * (f.Ti2b * f.omega)).cross(f.uvw);
+  uvw_dot -= f.Ti2b * f.omega.cross(f.omega.cross(s.x.r_eci));
+  uvw_dot += f.Tec2b * g_ecef;
+  const Vector3d uvwi_dot = f.Tb2i * (body_accel + f.Tec2b * g_ecef);
+  set3(v, k.pidot, k.qidot, k.ridot, pqri_dot);
+  set3(v, k.pdot, k.qdot, k.rdot, pqr_dot);
+  set3(v, k.udot, k.vdot, k.wdot, uvw_dot);
+  set3(v, k.uidot, k.vidot, k.widot, uvwi_dot);
+  s.xdot.w_dot = pqri_dot;
+  s.xdot.v_dot = uvwi_dot;
+  s.xdot.r_dot = s.x.v_eci;
+  s.xdot.q_dot = quat_derivative(s.x.q_i2b, s.x.w_bi);
+  // Pilot accelerations and load factors (JSBSim's auxiliary, from these accelerations).
+  const double g0 = standard_gravity_fps2(m.planet);
+  const Vector3d ncg = body_accel / g0;
+  v[k.Nx] = ncg[0];
+  v[k.Ny] = ncg[1];
+  v[k.Nz] = -ncg[2];
+  const Vector3d eye = structural_to_body(get3(v, k.ep_x, k.ep_y, k.ep_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
+  const Vector3d a_pilot = body_accel + pqri_dot.cross(eye) + w.cross(w.cross(eye));
+  set3(v, k.a_pilot_x, k.a_pilot_y, k.a_pilot_z, a_pilot);
+  set3(v, k.n_pilot_x, k.n_pilot_y, k.n_pilot_z, a_pilot / g0);
+  v[k.load_factor] = mass != 0.0 ? -v[k.fwz_aero] / (mass * kSlugToLb) : 0.0;
+}
+
+}  // namespace
+
+void publish_kinematics(const Model& m, State& s) {
+  const Frames f = compute_frames(m, s);
+  publish_position(m, f, s);
+  publish_attitude_and_velocity(m, f, s);
+}
+
+void evaluate(const Model& m, State& s) {
+  const CoreSlots& k = m.s;
+  auto& v = s.v;
+  Frames f = compute_frames(m, s);
+  publish_position(m, f, s);
+  publish_attitude_and_velocity(m, f, s);
+  const auto gmodel = static_cast<GravityModel>(static_cast<int>(v[k.sim_gravity_model]));
+  const Vector3d g_ecef = gravitation_ecef(f.r_ecef, m.planet, gmodel);
+  v[k.gravity] = g_ecef.norm();
+  run_atmosphere(m, s);
+  run_winds(m, s);
+  run_functions(m.system_functions, s);
+  flight_control(m, s);
+  Matrix3d J;
+  mass_properties(m, s, J);
+  auxiliary(m, f, s, f);
+  Vector3d Fa = Vector3d::Zero(), Ma = Vector3d::Zero();
+  Vector3d Fe = Vector3d::Zero(), Me = Vector3d::Zero();
+  aerodynamics(m, f, s, Fa, Ma);
+  external_reactions(m, f, s, Fe, Me);
+  const Vector3d F = Fa + Fe;
+  const Vector3d M = Ma + Me;
+  set3(v, k.fbx_total, k.fby_total, k.fbz_total, F);
+  set3(v, k.l_total, k.m_total, k.n_total, M);
+  set3(v, k.fbx_weight, k.fby_weight, k.fbz_weight, v[k.mass] * (f.Tec2b * g_ecef));
+  accelerations(m, f, J, F, M, g_ecef, s);
+}
+
+}  // namespace sortie

@@ -1,0 +1,19 @@
+#pragma once
+// The environment stages of evaluate(): atmosphere (US 1976 with JSBSim's bias, graded
+// delta-T and sea-level pressure inputs) and winds, reading and writing their properties.
+#include <vector>
+
+#include "libfdm/sim/model.h"
+#include "libfdm/sim/state.h"
+
+namespace sortie {
+
+void run_atmosphere(const Model& m, State& s);
+void run_winds(const Model& m, State& s);
+// Calibrated/equivalent airspeeds, total pressure and temperature from Mach and qbar.
+void publish_airspeeds(double mach, double p_psf, double t_r, double qbar, const CoreSlots& k,
+                       std::vector<double>& v);
+// Reference gravity JSBSim normalises load factors with [ft/s^2].
+double standard_gravity_fps2(const Planet& p);
+
+}  // namespace sortie

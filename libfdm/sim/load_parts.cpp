@@ -1,0 +1,149 @@
+#include "libfdm/sim/load_parts.h"
+
+#include <algorithm>
+
+#include "libfdm/parse/units.h"
+#include <cmath>
+#include <numbers>
+
+namespace sortie {
+
+namespace fs = std::filesystem;
+
+Eigen::Vector3d read_location(const Element& loc, const char* unit) {
+  Eigen::Vector3d r = Eigen::Vector3d::Zero();
+  const std::string given = loc.attr_or("unit", unit);
+  const char* names[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i)
+    if (const Element* c = loc.child(names[i]))
+      r[i] = convert_units(c->number(), given, unit, c->loc);
+  return r;
+}
+
+void set_initial(Model& m, PropId id, double value) { m.props.set_initial(id, value); }
+
+const Element& ModelCompiler::resolve(const Element& el, const std::vector<fs::path>& extra) {
+  const std::string* file = el.attr("file");
+  if (!file) return el;
+  fs::path p = find_include(*file, aircraft_dir, extra, el.loc);
+  included.push_back(parse_xml_file(p));
+  return included.back();
+}
+
+void ModelCompiler::compile_document(const Element& root) {
+  included.reserve(64);  // references into `included` must stay valid
+  for (const auto& el : root.children) {
+    const std::string& n = el.name;
+    if (n == "fileheader") continue;
+    if (n == "planet") {
+      m.planet = parse_planet(el);
+    } else if (n == "metrics") {
+      metrics(resolve(el, {}));
+    } else if (n == "mass_balance") {
+      mass_balance(resolve(el, {}));
+    } else if (n == "aerodynamics") {
+      aerodynamics(resolve(el, {}));
+    } else if (n == "external_reactions") {
+      external_reactions(resolve(el, {}));
+    } else if (n == "ground_reactions") {
+      ground_reactions(resolve(el, {}));
+    } else if (n == "propulsion") {
+      propulsion(resolve(el, {paths.engine_dir}));
+    } else if (n == "system" || n == "autopilot" || n == "flight_control") {
+      systems(resolve(el, {paths.systems_dir}));
+    } else if (n == "output") {
+      directives.push_back(el);
+    } else if (n == "buoyant_forces") {
+      el.fail("<buoyant_forces> (gas cells) is not supported yet; refusing to fly this model "
+              "without them");
+    } else if (n == "input") {
+      el.fail("<input> (socket input) is not supported");
+    } else {
+      el.fail("unknown top-level element <" + n + "> in an aircraft file");
+    }
+  }
+}
+
+void ModelCompiler::metrics(const Element& el) {
+  auto& v0 = m.props;
+  const CoreSlots& k = m.s;
+  const double Sw = el.child_number_in_or("wingarea", "FT2", 0.0);
+  const double bw = el.child_number_in_or("wingspan", "FT", 0.0);
+  const double cbar = el.child_number_in_or("chord", "FT", 0.0);
+  const double iw = el.child_number_in_or("wing_incidence", "RAD", 0.0);
+  const double Sh = el.child_number_in_or("htailarea", "FT2", 0.0);
+  const double lh = el.child_number_in_or("htailarm", "FT", 0.0);
+  const double Sv = el.child_number_in_or("vtailarea", "FT2", 0.0);
+  const double lv = el.child_number_in_or("vtailarm", "FT", 0.0);
+  v0.set_initial(k.Sw, Sw);
+  v0.set_initial(k.bw, bw);
+  v0.set_initial(k.cbarw, cbar);
+  v0.set_initial(k.iw_rad, iw);
+  v0.set_initial(k.iw_deg, iw * 180.0 / std::numbers::pi);
+  v0.set_initial(k.Sh, Sh);
+  v0.set_initial(k.lh, lh);
+  v0.set_initial(k.Sv, Sv);
+  v0.set_initial(k.lv, lv);
+  const double lbarh = cbar != 0.0 ? lh / cbar : 0.0;
+  const double lbarv = bw != 0.0 ? lv / bw : 0.0;
+  v0.set_initial(k.lh_norm, lbarh);
+  v0.set_initial(k.lv_norm, lbarv);
+  v0.set_initial(k.vbarh, Sw != 0.0 ? Sh * lbarh / Sw : 0.0);
+  v0.set_initial(k.vbarv, Sw != 0.0 ? Sv * lbarv / Sw : 0.0);
+  for (const Element* loc : el.children_named("location")) {
+    const std::string name = loc->attr_or("name", "");
+    const Eigen::Vector3d r = read_location(*loc, "IN");
+    PropId x, y, z;
+    if (name == "AERORP") {
+      x = k.rp_x, y = k.rp_y, z = k.rp_z;
+    } else if (name == "EYEPOINT") {
+      x = k.ep_x, y = k.ep_y, z = k.ep_z;
+    } else if (name == "VRP") {
+      x = k.vrp_x, y = k.vrp_y, z = k.vrp_z;
+    } else {
+      loc->fail("unknown <location name=\"" + name + "\"> in <metrics>");
+    }
+    v0.set_initial(x, r[0]);
+    v0.set_initial(y, r[1]);
+    v0.set_initial(z, r[2]);
+  }
+}
+
+void ModelCompiler::mass_balance(const Element& el) {
+  MassBalance& mb = m.mass;
+  auto get = [&](const char* n) { return el.child_number_in_or(n, "SLUG*FT2", 0.0); };
+  const double ixx = get("ixx"), iyy = get("iyy"), izz = get("izz");
+  const double ixy = get("ixy"), ixz = get("ixz"), iyz = get("iyz");
+  if (el.attr_or("negated_crossproduct_inertia", "true") == "false")
+    mb.J_empty << ixx, ixy, -ixz, ixy, iyy, iyz, -ixz, iyz, izz;
+  else
+    mb.J_empty << ixx, -ixy, ixz, -ixy, iyy, -iyz, ixz, -iyz, izz;
+  mb.empty_weight_lbs = el.child_number_in("emptywt", "LBS");
+  if (!(mb.empty_weight_lbs > 0.0)) el.fail("<emptywt> must be positive");
+  for (const Element* loc : el.children_named("location"))
+    if (loc->attr_or("name", "") == "CG") mb.cg_empty_in = read_location(*loc, "IN");
+  int i = 0;
+  for (const Element* pm : el.children_named("pointmass")) {
+    const std::string idx = i == 0 ? "" : "[" + std::to_string(i) + "]";
+    PointMass p;
+    p.name = pm->attr_or("name", "");
+    p.weight = m.props.define("inertia/pointmass-weight-lbs" + idx, kReadWrite, 0.0, pm->loc);
+    p.x = m.props.define("inertia/pointmass-location-X-inches" + idx, kReadWrite, 0.0, pm->loc);
+    p.y = m.props.define("inertia/pointmass-location-Y-inches" + idx, kReadWrite, 0.0, pm->loc);
+    p.z = m.props.define("inertia/pointmass-location-Z-inches" + idx, kReadWrite, 0.0, pm->loc);
+    m.props.set_initial(p.weight, pm->child_number_in("weight", "LBS"));
+    const Element* loc = pm->child("location");
+    if (!loc) pm->fail("<pointmass> needs a <location>");
+    const Eigen::Vector3d r = read_location(*loc, "IN");
+    m.props.set_initial(p.x, r[0]);
+    m.props.set_initial(p.y, r[1]);
+    m.props.set_initial(p.z, r[2]);
+    if (pm->child("form")) pm->child("form")->fail("<form> point-mass shapes are not supported yet");
+    p.inertia.diagonal() << pm->child_number_in_or("ixx", "SLUG*FT2", 0.0),
+        pm->child_number_in_or("iyy", "SLUG*FT2", 0.0), pm->child_number_in_or("izz", "SLUG*FT2", 0.0);
+    mb.point_masses.push_back(p);
+    ++i;
+  }
+}
+
+}  // namespace sortie

@@ -1,0 +1,76 @@
+#pragma once
+// A loaded run: the const Model, the parsed script and outputs, and the State that changes.
+// This is JSBSim's executive loop (RunIC, then Run() per frame) without its god object: each
+// frame calls the script, the integrator, the derivative function and the outputs in order.
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "libfdm/sim/initial_conditions.h"
+#include "libfdm/sim/model.h"
+#include "libfdm/sim/output.h"
+#include "libfdm/sim/script.h"
+#include "libfdm/sim/state.h"
+
+namespace sortie {
+
+struct RunOptions {
+  std::filesystem::path root = ".";     // --root
+  std::filesystem::path script;         // --script (relative to root)
+  std::string aircraft;                 // --aircraft (when no script)
+  std::string initfile;                 // --initfile (overrides the script's)
+  std::vector<std::filesystem::path> logdirectives;  // --logdirectivefile (relative to root)
+  std::filesystem::path output_dir;     // where outputs go; root when empty (as JSBSim)
+  std::optional<double> end_time;       // --end-time [s]
+  std::optional<double> dt;             // --simulation-rate (as dt) [s]
+  std::vector<std::pair<std::string, double>> properties;  // --property=name=value
+};
+
+// Why a run stopped.
+enum class RunStatus { kFinished, kTerminated, kNonFinite, kUnsupported };
+const char* to_string(RunStatus s);
+
+class Simulation {
+ public:
+  static Simulation load(const RunOptions& options);  // throws LoadError
+
+  // RunIC, then frames until the script (or end time) ends the run.
+  RunStatus run();
+  // One JSBSim Run() frame; false when the run should stop (see last_status()).
+  bool step();
+  void run_ic();
+
+  const Model& model() const { return *model_; }
+  const State& state() const { return state_; }
+  State& state() { return state_; }
+  RunStatus last_status() const { return status_; }
+  const std::string& status_message() const { return message_; }
+  const std::vector<std::string>& remarks() const { return remarks_; }
+  std::function<void(const std::string&)> console;  // notify text and remarks
+
+ private:
+  void write_property(PropId id, double value);
+  void reset(int mode);
+  bool check_finite();
+
+  std::shared_ptr<Model> model_;
+  std::shared_ptr<std::vector<Element>> xml_;  // documents the specs point into
+  std::optional<ScriptSpec> script_;
+  ScriptState script_state_;
+  std::vector<std::unique_ptr<OutputSpec>> output_specs_;
+  std::vector<OutputWriter> writers_;
+  IcEnvironment ic_env_;
+  InitialConditions ic_;
+  std::vector<int> ic_slot_;  // per PropId: IcProperty index or -1
+  State state_;
+  double end_time_ = 0.0;
+  bool ended_ = false;
+  RunStatus status_ = RunStatus::kFinished;
+  std::string message_;
+  std::vector<std::string> remarks_;
+};
+
+}  // namespace sortie

@@ -1,0 +1,50 @@
+#pragma once
+// Everything a run changes, in one copyable value: reset-and-rerun is "copy the initial State".
+#include <Eigen/Dense>
+#include <array>
+#include <vector>
+
+#include "libfdm/model/atmosphere.h"
+#include "libfdm/model/random.h"
+
+namespace sortie {
+
+// The integrated state, as JSBSim's FGPropagate holds it.
+struct EomState {
+  Eigen::Vector3d r_eci = Eigen::Vector3d::Zero();  // inertial position [ft]
+  Eigen::Vector3d v_eci = Eigen::Vector3d::Zero();  // inertial velocity, ECI frame [ft/s]
+  Eigen::Vector4d q_i2b{1.0, 0.0, 0.0, 0.0};        // ECI -> body quaternion (scalar first)
+  Eigen::Vector3d w_bi = Eigen::Vector3d::Zero();   // body rates wrt inertial, body frame [rad/s]
+  double epa = 0.0;                                 // Earth position angle [rad]
+};
+
+// Time derivative of the integrated state (what the pure derivative function returns).
+struct EomDerivative {
+  Eigen::Vector4d q_dot = Eigen::Vector4d::Zero();  // [1/s]
+  Eigen::Vector3d w_dot = Eigen::Vector3d::Zero();  // [rad/s^2]
+  Eigen::Vector3d r_dot = Eigen::Vector3d::Zero();  // [ft/s] (= v_eci)
+  Eigen::Vector3d v_dot = Eigen::Vector3d::Zero();  // [ft/s^2]
+};
+
+// Past derivatives of the multistep integrators, newest first (JSBSim keeps five).
+struct IntegratorHistory {
+  std::array<EomDerivative, 5> past;
+};
+
+struct State {
+  std::vector<double> v;  // every property value, indexed by PropId
+  EomState x;
+  EomDerivative xdot;     // derivative at the current x (computed by evaluate())
+  IntegratorHistory history;
+  double t = 0.0;         // [s]
+  double dt = 0.0;        // [s]
+  long frame = 0;
+  bool integration_suspended = false;
+  RngStream rng;
+  // Derived caches that still belong to the run (rebuilt when their inputs change).
+  AtmosphereConfig atmosphere = make_atmosphere_config();
+  double kinematic_viscosity = 0.0;  // [ft^2/s], for aero/Re
+  double vapor_mass_fraction = 0.0;  // [kg/kg], carried step to step as JSBSim does
+};
+
+}  // namespace sortie

@@ -1,0 +1,24 @@
+<?xml version="1.0"?>
+<!-- Atmos_04: 30,000 ft at rest, rates (10, 20, 30) deg/s; the Earth does not rotate, so these are inertial too. -->
+<initialize name="NESC Atmos_04" version="2.0">
+  <position frame="ECEF">
+    <latitude unit="DEG"> 0.0 </latitude>
+    <longitude unit="DEG"> 0.0 </longitude>
+    <altitudeMSL unit="FT"> 30000.0 </altitudeMSL>
+  </position>
+  <orientation unit="DEG" frame="LOCAL">
+    <roll> 0.0 </roll>
+    <pitch> 0.0 </pitch>
+    <yaw> 0.0 </yaw>
+  </orientation>
+  <velocity unit="FT/SEC" frame="LOCAL">
+    <x> 0.0 </x>
+    <y> 0.0 </y>
+    <z> 0.0 </z>
+  </velocity>
+  <attitude_rate unit="DEG/SEC" frame="BODY">
+    <x> 10.0 </x>
+    <y> 20.0 </y>
+    <z> 30.0 </z>
+  </attitude_rate>
+</initialize>
