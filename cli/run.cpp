@@ -55,6 +55,8 @@ ParsedRun parse_run_args(const std::vector<std::string>& args) {
       if (eq == std::string::npos || !parse_number(v->substr(eq + 1), x))
         return p.error = "--property needs name=value, got \"" + *v + "\"", p;
       p.options.properties.emplace_back(v->substr(0, eq), x);
+    } else if (a == "--no-output") {
+      p.options.outputs = false;
     } else if (a == "--catalog") {
       p.catalog = true;
     } else if (a == "--help" || a == "-h") {
@@ -82,6 +84,7 @@ void print_run_help() {
                "  --property=NAME=VALUE    set a property before the run\n"
                "  --simulation-rate=R      frame rate in Hz, or dt in s when below 1\n"
                "  --end-time=T             end time [s]\n"
+               "  --no-output              write no output files (benchmarks)\n"
                "  --catalog                list the properties and exit\n"
                "  --suspend --realtime --nice --nohighlight --outputlogfile=F  accepted, no effect\n";
 }

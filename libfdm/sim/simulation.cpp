@@ -138,7 +138,8 @@ Simulation Simulation::load(const RunOptions& o) {
   }
   sim.end_time_ = o.end_time ? *o.end_time : (sim.script_ ? sim.script_->end_time : 0.0);
   const fs::path out_dir = o.output_dir.empty() ? o.root : o.output_dir;
-  for (const auto& spec : sim.output_specs_) sim.writers_.emplace_back(*spec, out_dir, s.dt);
+  if (o.outputs)
+    for (const auto& spec : sim.output_specs_) sim.writers_.emplace_back(*spec, out_dir, s.dt);
   return sim;
 }
 

@@ -27,6 +27,7 @@ struct RunOptions {
   std::optional<double> end_time;       // --end-time [s]
   std::optional<double> dt;             // --simulation-rate (as dt) [s]
   std::vector<std::pair<std::string, double>> properties;  // --property=name=value
+  bool outputs = true;                  // false: parse output directives but write nothing
 };
 
 // Why a run stopped.
