@@ -7,6 +7,7 @@
 #include "libfdm/model/gravity.h"
 #include "libfdm/sim/environment_stage.h"
 #include "libfdm/sim/frames.h"
+#include "libfdm/sim/stages.h"
 
 namespace sortie {
 
@@ -14,33 +15,10 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kSlugToLb = 32.174049;  // JSBSim's slugtolb
-constexpr double kInchToFt = 1.0 / 12.0;
 constexpr double kFpsToKts = 1.0 / 1.68781;
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-
-// Frames that several stages share, computed once per evaluation.
-struct Frames {
-  Matrix3d Ti2b, Tb2i, Tec2i, Ti2ec, Tl2ec, Tec2l, Tl2b, Tb2l, Tec2b, Tb2ec, Tw2b, Tb2w;
-  Vector3d r_ecef, uvw, pqr, omega;
-};
-
-void set3(std::vector<double>& v, PropId a, PropId b, PropId c, const Vector3d& x) {
-  v[a] = x[0];
-  v[b] = x[1];
-  v[c] = x[2];
-}
-
-Vector3d get3(const std::vector<double>& v, PropId a, PropId b, PropId c) {
-  return {v[a], v[b], v[c]};
-}
-
-// Structural [in] (x aft, y right, z up) to body [ft] relative to the CG.
-Vector3d structural_to_body(const Vector3d& r_in, const Vector3d& cg_in) {
-  return {-(r_in[0] - cg_in[0]) * kInchToFt, (r_in[1] - cg_in[1]) * kInchToFt,
-          -(r_in[2] - cg_in[2]) * kInchToFt};
-}
 
 Frames compute_frames(const Model& m, const State& s) {
   Frames f;
@@ -239,19 +217,6 @@ void run_functions(const std::vector<Function>& fs, State& s) {
     if (fn.output != kNoProp) s.v[fn.output] = fn.expr.eval(s.v.data(), s.rng);
 }
 
-void flight_control(const Model& m, State& s) {
-  for (const auto& c : m.fcs) {
-    double x = c.expr.eval(s.v.data(), s.rng);
-    if (c.clip) {
-      const double lo = c.clip_min.eval(s.v.data(), s.rng);
-      const double hi = c.clip_max.eval(s.v.data(), s.rng);
-      x = x < lo ? lo : (x > hi ? hi : x);
-    }
-    s.v[c.out] = x;
-    for (PropId o : c.outputs) s.v[o] = x;
-  }
-}
-
 double sum_functions(const std::vector<Function>& fs, State& s) {
   double total = 0.0;
   for (const auto& fn : fs) {
@@ -332,10 +297,18 @@ void external_reactions(const Model& m, const Frames& f, State& s, Vector3d& F, 
     if (n > 0.0) dir /= n;
     Vector3d body = Vector3d::Zero();
     switch (e.frame) {
-      case ForceFrame::kBody: body = mag * dir; break;
-      case ForceFrame::kWind: body = f.Tw2b * (mag * dir); break;
-      case ForceFrame::kLocal: body = f.Tl2b * (mag * dir); break;
-      case ForceFrame::kInertial: body = f.Ti2b * (mag * dir); break;
+      case ForceFrame::kBody:
+        body = mag * dir;
+        break;
+      case ForceFrame::kWind:
+        body = f.Tw2b * (mag * dir);
+        break;
+      case ForceFrame::kLocal:
+        body = f.Tl2b * (mag * dir);
+        break;
+      case ForceFrame::kInertial:
+        body = f.Ti2b * (mag * dir);
+        break;
     }
     if (e.is_moment) {
       M += body;
@@ -384,7 +357,8 @@ void accelerations(const Model& m, const Frames& f, const Matrix3d& J, const Vec
   v[k.Nx] = ncg[0];
   v[k.Ny] = ncg[1];
   v[k.Nz] = -ncg[2];
-  const Vector3d eye = structural_to_body(get3(v, k.ep_x, k.ep_y, k.ep_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
+  const Vector3d eye =
+      structural_to_body(get3(v, k.ep_x, k.ep_y, k.ep_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
   const Vector3d a_pilot = body_accel + pqri_dot.cross(eye) + w.cross(w.cross(eye));
   set3(v, k.a_pilot_x, k.a_pilot_y, k.a_pilot_z, a_pilot);
   set3(v, k.n_pilot_x, k.n_pilot_y, k.n_pilot_z, a_pilot / g0);
@@ -399,7 +373,7 @@ void publish_kinematics(const Model& m, State& s) {
   publish_attitude_and_velocity(m, f, s);
 }
 
-void evaluate(const Model& m, State& s) {
+void evaluate(const Model& m, State& s, Discrete mode) {
   const CoreSlots& k = m.s;
   auto& v = s.v;
   Frames f = compute_frames(m, s);
@@ -411,16 +385,20 @@ void evaluate(const Model& m, State& s) {
   run_atmosphere(m, s);
   run_winds(m, s);
   run_functions(m.system_functions, s);
-  flight_control(m, s);
+  run_systems(m, s, mode);
   Matrix3d J;
   mass_properties(m, s, J);
   auxiliary(m, f, s, f);
+  Vector3d Fp = Vector3d::Zero(), Mp = Vector3d::Zero();
   Vector3d Fa = Vector3d::Zero(), Ma = Vector3d::Zero();
+  Vector3d Fg = Vector3d::Zero(), Mg = Vector3d::Zero();
   Vector3d Fe = Vector3d::Zero(), Me = Vector3d::Zero();
+  run_propulsion(m, f, s, mode, Fp, Mp);
   aerodynamics(m, f, s, Fa, Ma);
+  run_ground(m, f, s, mode, Fg, Mg);
   external_reactions(m, f, s, Fe, Me);
-  const Vector3d F = Fa + Fe;
-  const Vector3d M = Ma + Me;
+  const Vector3d F = Fp + Fa + Fg + Fe;
+  const Vector3d M = Mp + Ma + Mg + Me;
   set3(v, k.fbx_total, k.fby_total, k.fbz_total, F);
   set3(v, k.l_total, k.m_total, k.n_total, M);
   set3(v, k.fbx_weight, k.fby_weight, k.fbz_weight, v[k.mass] * (f.Tec2b * g_ecef));

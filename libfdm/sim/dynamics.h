@@ -3,14 +3,17 @@
 // (published into s.v) and the state derivative s.xdot. Used by the integrators, and later by
 // trim and linearization; nothing here steps time.
 #include "libfdm/sim/model.h"
+#include "libfdm/sim/stage.h"
 #include "libfdm/sim/state.h"
 
 namespace sortie {
 
 // Stage order, written once (as JSBSim runs its models after propagation):
-// kinematics -> gravity -> atmosphere -> winds -> FCS -> mass -> auxiliary -> aero ->
-// external reactions -> totals -> accelerations.
-void evaluate(const Model& m, State& s);
+// kinematics -> gravity -> atmosphere -> winds -> systems (FCS) -> mass -> auxiliary ->
+// propulsion -> aero -> ground -> external reactions -> totals -> accelerations.
+// `mode` says how stateful components treat their state (stage.h): one frame advances them;
+// extra evaluations within a frame (RK4 substeps, Jacobians) hold them; trim settles them.
+void evaluate(const Model& m, State& s, Discrete mode = Discrete::kAdvance);
 
 // The kinematic part alone (position, attitude and velocity properties from s.x).
 void publish_kinematics(const Model& m, State& s);

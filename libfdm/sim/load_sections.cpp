@@ -1,5 +1,3 @@
-#include <cctype>
-
 #include "libfdm/sim/load_parts.h"
 
 namespace sortie {
@@ -14,11 +12,16 @@ struct AxisInfo {
 };
 
 constexpr AxisInfo kAxes[] = {
-    {"DRAG", true, 0, AeroAxes::kWind},        {"SIDE", true, 1, AeroAxes::kWind},
-    {"LIFT", true, 2, AeroAxes::kWind},        {"X", true, 0, AeroAxes::kBodyXYZ},
-    {"Y", true, 1, AeroAxes::kBodyXYZ},        {"Z", true, 2, AeroAxes::kBodyXYZ},
-    {"AXIAL", true, 0, AeroAxes::kBodyAxialNormal}, {"NORMAL", true, 2, AeroAxes::kBodyAxialNormal},
-    {"ROLL", false, 0, AeroAxes::kBodyXYZ},    {"PITCH", false, 1, AeroAxes::kBodyXYZ},
+    {"DRAG", true, 0, AeroAxes::kWind},
+    {"SIDE", true, 1, AeroAxes::kWind},
+    {"LIFT", true, 2, AeroAxes::kWind},
+    {"X", true, 0, AeroAxes::kBodyXYZ},
+    {"Y", true, 1, AeroAxes::kBodyXYZ},
+    {"Z", true, 2, AeroAxes::kBodyXYZ},
+    {"AXIAL", true, 0, AeroAxes::kBodyAxialNormal},
+    {"NORMAL", true, 2, AeroAxes::kBodyAxialNormal},
+    {"ROLL", false, 0, AeroAxes::kBodyXYZ},
+    {"PITCH", false, 1, AeroAxes::kBodyXYZ},
     {"YAW", false, 2, AeroAxes::kBodyXYZ},
 };
 
@@ -29,13 +32,6 @@ ForceFrame parse_frame(const Element& el) {
   if (f == "LOCAL") return ForceFrame::kLocal;
   if (f == "INERTIAL") return ForceFrame::kInertial;
   el.fail("unknown frame=\"" + f + "\" (BODY, WIND, LOCAL or INERTIAL)");
-}
-
-std::string component_property(const std::string& name) {
-  if (name.find('/') != std::string::npos) return name;
-  std::string out = "fcs/";
-  for (char c : name) out.push_back(c == ' ' ? '-' : static_cast<char>(std::tolower(c)));
-  return out;
 }
 
 }  // namespace
@@ -126,76 +122,6 @@ void ModelCompiler::external_reactions(const Element& el) {
       }
     }
     m.external.push_back(std::move(f));
-  }
-}
-
-void ModelCompiler::ground_reactions(const Element& el) {
-  int i = 0;
-  for (const Element* c : el.children_named("contact")) {
-    const std::string type = c->attr_or("type", "BOGEY");
-    if (type != "BOGEY" && type != "STRUCTURE")
-      c->fail("unknown contact type \"" + type + "\" (BOGEY or STRUCTURE)");
-    if (!c->child("spring_coeff")) c->fail("<contact> needs a <spring_coeff>");
-    const Element* loc = c->child("location");
-    if (!loc) c->fail("<contact> needs a <location>");
-    m.contacts.push_back({read_location(*loc, "IN"), c->loc});
-    const std::string base = "gear/unit" + (i == 0 ? std::string() : "[" + std::to_string(i) + "]") + "/";
-    for (const char* p : {"AGL-ft", "WOW", "x-position", "y-position", "z-position", "compression-ft",
-                          "compression-velocity-fps", "static_friction_coeff",
-                          "dynamic_friction_coeff", "slip-angle-deg", "side_friction_coeff",
-                          "rolling_friction_coeff", "solid", "bumpiness", "maximum-force-lbs",
-                          "rolling_friction-factor", "static-friction-factor"})
-      m.props.define(base + p, kReadWrite, 0.0, c->loc);
-    m.props.define(base + "wheel-speed-fps", kRead, 0.0, c->loc);
-    ++i;
-  }
-  m.props.set_initial(m.s.gear_num_units, i);
-}
-
-void ModelCompiler::propulsion(const Element& el) {
-  declare_properties(el);
-  for (const auto& c : el.children)
-    if (c.name != "property")
-      c.fail("<" + c.name + "> in <propulsion> is not supported yet (engines, thrusters and tanks "
-             "arrive with the aircraft-systems work); refusing to fly this model without it");
-}
-
-void ModelCompiler::systems(const Element& el) {
-  declare_properties(el);
-  for (const auto& c : el.children) {
-    if (c.name == "property" || c.name == "documentation" || c.name == "sensor_group") continue;
-    if (c.name == "function") {
-      m.system_functions.push_back(fc.compile_named(c));
-      continue;
-    }
-    if (c.name != "channel") c.fail("unknown element <" + c.name + "> in <" + el.name + ">");
-    for (const auto& comp : c.children) {
-      if (comp.name == "property" || comp.name == "documentation") continue;
-      if (comp.name != "fcs_function")
-        comp.fail("flight-control component <" + comp.name +
-                  "> is not supported yet; refusing to fly this model without it");
-      FcsFunction f;
-      f.name = comp.attr_or("name", "");
-      if (f.name.empty()) comp.fail("<fcs_function> needs a name");
-      f.out = m.props.define(component_property(f.name), kReadWrite, 0.0, comp.loc);
-      const Element* fn = comp.child("function");
-      if (!fn) comp.fail("<fcs_function> needs a <function>");
-      f.expr = fc.compile(*fn);
-      for (const Element* o : comp.children_named("output"))
-        f.outputs.push_back(m.props.reference(o->trimmed_text(), o->loc));
-      if (const Element* clip = comp.child("clipto")) {
-        const Element* lo = clip->child("min");
-        const Element* hi = clip->child("max");
-        if (!lo || !hi) clip->fail("<clipto> needs <min> and <max>");
-        f.clip = true;
-        double x;
-        f.clip_min = parse_double(lo->text, x) ? Expr::constant(x)
-                                               : Expr::property(m.props.reference(lo->trimmed_text(), lo->loc));
-        f.clip_max = parse_double(hi->text, x) ? Expr::constant(x)
-                                               : Expr::property(m.props.reference(hi->trimmed_text(), hi->loc));
-      }
-      m.fcs.push_back(std::move(f));
-    }
   }
 }
 

@@ -9,21 +9,25 @@
 #include "libfdm/model/function.h"
 #include "libfdm/model/planet.h"
 #include "libfdm/model/properties.h"
+#include "libfdm/sim/ground_model.h"
+#include "libfdm/sim/propulsion_model.h"
 #include "libfdm/sim/slots.h"
+#include "libfdm/sim/systems_model.h"
+#include "libfdm/sim/winds_model.h"
 
 namespace sortie {
 
 struct PointMass {
   std::string name;
-  PropId weight = kNoProp;      // [lbs], writable
-  PropId x = kNoProp, y = kNoProp, z = kNoProp;  // structural location [in], writable
+  PropId weight = kNoProp;                            // [lbs], writable
+  PropId x = kNoProp, y = kNoProp, z = kNoProp;       // structural location [in], writable
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // own inertia [slug*ft^2]
 };
 
 struct MassBalance {
   double empty_weight_lbs = 0.0;
   Eigen::Vector3d cg_empty_in = Eigen::Vector3d::Zero();  // structural frame [in]
-  Eigen::Matrix3d J_empty = Eigen::Matrix3d::Zero();     // about the empty CG [slug*ft^2]
+  Eigen::Matrix3d J_empty = Eigen::Matrix3d::Zero();      // about the empty CG [slug*ft^2]
   std::vector<PointMass> point_masses;
 };
 
@@ -46,24 +50,14 @@ struct ExternalForce {
   std::string name;
   ForceFrame frame = ForceFrame::kBody;
   bool is_moment = false;
-  Expr magnitude;                                  // [lbf] or [lbf*ft]
-  PropId magnitude_out = kNoProp;                  // external_reactions/NAME/magnitude
-  PropId dir_x = kNoProp, dir_y = kNoProp, dir_z = kNoProp;   // direction (writable)
-  PropId loc_x = kNoProp, loc_y = kNoProp, loc_z = kNoProp;   // structural location [in]
-};
-
-// A <flight_control>/<system> fcs_function component (the only component built so far).
-struct FcsFunction {
-  std::string name;
-  PropId out = kNoProp;            // the component's own property
-  std::vector<PropId> outputs;     // <output> targets
-  Expr expr;
-  Expr clip_min, clip_max;
-  bool clip = false;
+  Expr magnitude;                                            // [lbf] or [lbf*ft]
+  PropId magnitude_out = kNoProp;                            // external_reactions/NAME/magnitude
+  PropId dir_x = kNoProp, dir_y = kNoProp, dir_z = kNoProp;  // direction (writable)
+  PropId loc_x = kNoProp, loc_y = kNoProp, loc_z = kNoProp;  // structural location [in]
 };
 
 struct Model {
-  std::string name;                         // fdm_config name=
+  std::string name;  // fdm_config name=
   std::filesystem::path aircraft_file;
   PropertyRegistry props;
   CoreSlots s;
@@ -71,14 +65,12 @@ struct Model {
   MassBalance mass;
   Aerodynamics aero;
   std::vector<ExternalForce> external;
-  std::vector<Function> system_functions;   // <function> at the top level or in systems
-  std::vector<FcsFunction> fcs;             // in execution order
-  std::vector<const char*> notes;           // load-time remarks printed by the CLI
-  struct Contact {
-    Eigen::Vector3d location_in;  // structural [in]
-    SourceLoc loc;
-  };
-  std::vector<Contact> contacts;  // ground contact points (forces arrive with issue 3)
+  std::vector<Function> system_functions;  // <function> at the top level or in systems
+  SystemsModel systems;                    // FCS, autopilot and <system> channels
+  PropulsionModel propulsion;
+  GroundModel ground;
+  WindsModel winds;
+  std::vector<const char*> notes;  // load-time remarks printed by the CLI
 };
 
 }  // namespace sortie

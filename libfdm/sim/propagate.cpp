@@ -11,10 +11,17 @@ namespace {
 template <class Vec>
 bool step_multistep(Vec& x, const std::array<Vec, 5>& d, double dt, Integrator type) {
   switch (type) {
-    case Integrator::kNone: return true;
-    case Integrator::kRectEuler: x += dt * d[0]; return true;
-    case Integrator::kTrapezoidal: x += 0.5 * dt * (d[0] + d[1]); return true;
-    case Integrator::kAB2: x += dt * (1.5 * d[0] - 0.5 * d[1]); return true;
+    case Integrator::kNone:
+      return true;
+    case Integrator::kRectEuler:
+      x += dt * d[0];
+      return true;
+    case Integrator::kTrapezoidal:
+      x += 0.5 * dt * (d[0] + d[1]);
+      return true;
+    case Integrator::kAB2:
+      x += dt * (1.5 * d[0] - 0.5 * d[1]);
+      return true;
     case Integrator::kAB3:
       x += (1 / 12.0) * dt * (23.0 * d[0] - 16.0 * d[1] + 5.0 * d[2]);
       return true;
@@ -25,7 +32,8 @@ bool step_multistep(Vec& x, const std::array<Vec, 5>& d, double dt, Integrator t
       x += dt * ((1901. / 720.) * d[0] - (1387. / 360.) * d[1] + (109. / 30.) * d[2] -
                  (637. / 360.) * d[3] + (251. / 720.) * d[4]);
       return true;
-    default: return false;
+    default:
+      return false;
   }
 }
 
@@ -94,13 +102,13 @@ void integrate_rk4(const Model& m, State& s) {
   };
   const EomDerivative k1 = s.xdot;
   s.x = add(k1, 0.5 * dt);
-  evaluate(m, s);
+  evaluate(m, s, Discrete::kHold);
   const EomDerivative k2 = s.xdot;
   s.x = add(k2, 0.5 * dt);
-  evaluate(m, s);
+  evaluate(m, s, Discrete::kHold);
   const EomDerivative k3 = s.xdot;
   s.x = add(k3, dt);
-  evaluate(m, s);
+  evaluate(m, s, Discrete::kHold);
   const EomDerivative k4 = s.xdot;
   EomDerivative sum;
   sum.q_dot = (k1.q_dot + 2.0 * k2.q_dot + 2.0 * k3.q_dot + k4.q_dot) / 6.0;

@@ -15,10 +15,14 @@ namespace fs = std::filesystem;
 
 const char* to_string(RunStatus s) {
   switch (s) {
-    case RunStatus::kFinished: return "finished";
-    case RunStatus::kTerminated: return "terminated";
-    case RunStatus::kNonFinite: return "non-finite state";
-    case RunStatus::kUnsupported: return "unsupported situation";
+    case RunStatus::kFinished:
+      return "finished";
+    case RunStatus::kTerminated:
+      return "terminated";
+    case RunStatus::kNonFinite:
+      return "non-finite state";
+    case RunStatus::kUnsupported:
+      return "unsupported situation";
   }
   return "?";
 }
@@ -102,7 +106,8 @@ Simulation Simulation::load(const RunOptions& o) {
   }
   for (int p = 0; p <= static_cast<int>(IcProperty::kTargetNlf); ++p) {
     const auto ip = static_cast<IcProperty>(p);
-    m.props.define(std::string(ic_property_name(ip)), ic_property_writable(ip) ? kReadWrite : kRead);
+    m.props.define(std::string(ic_property_name(ip)),
+                   ic_property_writable(ip) ? kReadWrite : kRead);
   }
   m.props.finalize();
   sim.ic_slot_.assign(m.props.size(), -1);
@@ -180,15 +185,15 @@ void Simulation::write_property(PropId id, double value) {
 
 bool Simulation::check_finite() {
   const EomState& x = state_.x;
-  const bool finite = x.r_eci.allFinite() && x.v_eci.allFinite() && x.q_i2b.allFinite() &&
-                      x.w_bi.allFinite();
+  const bool finite =
+      x.r_eci.allFinite() && x.v_eci.allFinite() && x.q_i2b.allFinite() && x.w_bi.allFinite();
   if (!finite) {
     status_ = RunStatus::kNonFinite;
     message_ = "state became non-finite at t = " + std::to_string(state_.t) + " s";
     return false;
   }
   const Model& m = *model_;
-  for (const auto& c : m.contacts) {
+  for (const auto& c : m.ground.contacts) {
     (void)c;
     if (state_.v[m.s.h_agl] <= 0.0) {
       status_ = RunStatus::kUnsupported;
@@ -226,7 +231,8 @@ bool Simulation::step() {
   evaluate(m, s);
   for (auto& w : writers_) w.frame(s.t, s.v.data(), s.rng);
   if (!check_finite()) return false;
-  if (!keep_going) status_ = s.v[m.s.sim_terminate] != 0.0 ? RunStatus::kTerminated : RunStatus::kFinished;
+  if (!keep_going)
+    status_ = s.v[m.s.sim_terminate] != 0.0 ? RunStatus::kTerminated : RunStatus::kFinished;
   return keep_going;
 }
 

@@ -6,6 +6,10 @@
 
 #include "libfdm/model/atmosphere.h"
 #include "libfdm/model/random.h"
+#include "libfdm/sim/ground_model.h"
+#include "libfdm/sim/propulsion_model.h"
+#include "libfdm/sim/systems_model.h"
+#include "libfdm/sim/winds_model.h"
 
 namespace sortie {
 
@@ -34,13 +38,18 @@ struct IntegratorHistory {
 struct State {
   std::vector<double> v;  // every property value, indexed by PropId
   EomState x;
-  EomDerivative xdot;     // derivative at the current x (computed by evaluate())
+  EomDerivative xdot;  // derivative at the current x (computed by evaluate())
   IntegratorHistory history;
-  double t = 0.0;         // [s]
-  double dt = 0.0;        // [s]
+  double t = 0.0;   // [s]
+  double dt = 0.0;  // [s]
   long frame = 0;
   bool integration_suspended = false;
   RngStream rng;
+  // The subsystems' own run state (filter and actuator states, engine spool, gear, turbulence).
+  SystemsState systems;
+  PropulsionState propulsion;
+  GroundState ground;
+  WindsState winds;
   // Derived caches that still belong to the run (rebuilt when their inputs change).
   AtmosphereConfig atmosphere = make_atmosphere_config();
   double kinematic_viscosity = 0.0;  // [ft^2/s], for aero/Re
