@@ -5,6 +5,7 @@
 
 #include "libfdm/model/geodesy.h"
 #include "libfdm/model/gravity.h"
+#include "libfdm/sim/derived.h"
 #include "libfdm/sim/environment_stage.h"
 #include "libfdm/sim/frames.h"
 #include "libfdm/sim/stages.h"
@@ -227,60 +228,80 @@ double sum_functions(const std::vector<Function>& fs, State& s) {
   return total;
 }
 
+Matrix3d stability_to_body(double alpha) {
+  const double ca = std::cos(alpha), sa = std::sin(alpha);
+  Matrix3d Ts2b;
+  Ts2b << ca, 0.0, -sa, 0.0, 1.0, 0.0, sa, 0.0, ca;
+  return Ts2b;
+}
+
+// Native force axes -> body frame (JSBSim's drag and lift are positive aft and up).
+Vector3d native_to_body(AeroAxes axes, const Vector3d& n, const Frames& f, const Matrix3d& Ts2b) {
+  switch (axes) {
+    case AeroAxes::kBodyXYZ: return n;
+    case AeroAxes::kWind: return f.Tw2b * Vector3d(-n[0], n[1], -n[2]);
+    case AeroAxes::kBodyAxialNormal: return {-n[0], n[1], -n[2]};
+    case AeroAxes::kStability: return Ts2b * Vector3d(-n[0], n[1], -n[2]);
+  }
+  return n;
+}
+
+// JSBSim's stall warning and hysteresis flags (the hysteresis flag keeps its value in between).
+void stall_flags(const Model& m, std::vector<double>& v) {
+  const CoreSlots& k = m.s;
+  const double alpha = v[k.alpha], amax = v[k.alpha_max];
+  if (amax != 0.0) v[k.stall_warn] = alpha > 0.85 * amax ? 10.0 * (alpha / amax - 0.85) : 0.0;
+  const Aerodynamics& a = m.aero;
+  if (a.hyst_max_rad != 0.0 && a.hyst_min_rad != 0.0) {
+    if (alpha > a.hyst_max_rad) v[k.stall_hyst] = 1.0;
+    else if (alpha < a.hyst_min_rad) v[k.stall_hyst] = 0.0;
+  }
+}
+
 // JSBSim's FGAerodynamics: native axes -> body forces, moments about the CG.
 void aerodynamics(const Model& m, const Frames& f, State& s, Vector3d& F, Vector3d& M) {
   const CoreSlots& k = m.s;
   auto& v = s.v;
   const Aerodynamics& a = m.aero;
-  run_functions(a.functions, s);
-  Vector3d native;
-  for (int i = 0; i < 3; ++i) native[i] = sum_functions(a.force[i], s);
-  Vector3d Fw = Vector3d::Zero();
-  F.setZero();
-  switch (a.force_axes) {
-    case AeroAxes::kBodyXYZ:
-      F = native;
-      Fw = f.Tb2w * F;
-      break;
-    case AeroAxes::kWind:
-      Fw = {-native[0], native[1], -native[2]};
-      F = f.Tw2b * Fw;
-      break;
-    case AeroAxes::kBodyAxialNormal:
-      F = {-native[0], native[1], -native[2]};
-      Fw = f.Tb2w * F;
-      break;
-    case AeroAxes::kStability: {
-      const double ca = std::cos(v[k.alpha]), sa = std::sin(v[k.alpha]);
-      Matrix3d Ts2b;
-      Ts2b << ca, 0.0, -sa, 0.0, 1.0, 0.0, sa, 0.0, ca;
-      F = Ts2b * Vector3d(-native[0], native[1], -native[2]);
-      Fw = f.Tb2w * F;
-      break;
-    }
+  // cl-squared from the previous evaluation's lift, before the functions run (as JSBSim).
+  if (v[k.qbar] > 1.0) {
+    const double cl = v[k.fwz_aero] / (v[k.Sw] * v[k.qbar]);
+    v[k.cl_squared] = cl * cl;
   }
+  run_functions(a.functions, s);
+  v[k.alpha_wing] = v[k.alpha] + v[k.iw_rad];
+  stall_flags(m, v);
+  const Matrix3d Ts2b = stability_to_body(v[k.alpha]);
+  Vector3d native, native_cg;
+  for (int i = 0; i < 3; ++i) {
+    native[i] = sum_functions(a.force[i], s);
+    native_cg[i] = sum_functions(a.force_at_cg[i], s);
+  }
+  F = native_to_body(a.force_axes, native, f, Ts2b);
   Vector3d Mn;
   for (int i = 0; i < 3; ++i) Mn[i] = sum_functions(a.moment[i], s);
   Vector3d Mmrc = Mn;
-  if (a.moment_axes == MomentAxes::kStability) {
-    const double ca = std::cos(v[k.alpha]), sa = std::sin(v[k.alpha]);
-    Matrix3d Ts2b;
-    Ts2b << ca, 0.0, -sa, 0.0, 1.0, 0.0, sa, 0.0, ca;
-    Mmrc = Ts2b * Mn;
-  } else if (a.moment_axes == MomentAxes::kWind) {
-    Mmrc = f.Tw2b * Mn;
-  }
-  const Vector3d rp =
+  if (a.moment_axes == MomentAxes::kStability) Mmrc = Ts2b * Mn;
+  else if (a.moment_axes == MomentAxes::kWind) Mmrc = f.Tw2b * Mn;
+  Vector3d rp =
       structural_to_body(get3(v, k.rp_x, k.rp_y, k.rp_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
+  if (a.has_rp_shift) rp[0] += a.rp_shift.eval(v.data(), s.rng) * v[k.cbarw];  // aft shift [ft]
   M = Mmrc + rp.cross(F);
+  F += native_to_body(a.force_axes, native_cg, f, Ts2b);
+  Vector3d Fw = f.Tb2w * F;
+  Fw[0] = -Fw[0];
+  Fw[2] = -Fw[2];
   set3(v, k.l_mrc, k.m_mrc, k.n_mrc, Mmrc);
   set3(v, k.fbx_aero, k.fby_aero, k.fbz_aero, F);
   set3(v, k.fwx_aero, k.fwy_aero, k.fwz_aero, Fw);
   set3(v, k.l_aero, k.m_aero, k.n_aero, M);
-  const double ca = std::cos(v[k.alpha]), sa = std::sin(v[k.alpha]);
-  set3(v, k.fsx_aero, k.fsy_aero, k.fsz_aero,
-       Vector3d(ca * F[0] + sa * F[2], F[1], -sa * F[0] + ca * F[2]));
-  v[k.lod] = Fw[0] != 0.0 ? -Fw[2] / -Fw[0] : 0.0;
+  Vector3d Fs = Ts2b.transpose() * F;
+  Fs[0] = -Fs[0];
+  Fs[2] = -Fs[2];
+  set3(v, k.fsx_aero, k.fsy_aero, k.fsz_aero, Fs);
+  set3(v, k.roll_stab_aero, k.pitch_stab_aero, k.yaw_stab_aero, Ts2b.transpose() * M);
+  set3(v, k.roll_wind_aero, k.pitch_wind_aero, k.yaw_wind_aero, f.Tb2w * M);
+  if (std::abs(Fw[0]) > 0.0) v[k.lod] = std::abs(Fw[2] / Fw[0]);
 }
 
 void external_reactions(const Model& m, const Frames& f, State& s, Vector3d& F, Vector3d& M) {
@@ -362,7 +383,7 @@ void accelerations(const Model& m, const Frames& f, const Matrix3d& J, const Vec
   const Vector3d a_pilot = body_accel + pqri_dot.cross(eye) + w.cross(w.cross(eye));
   set3(v, k.a_pilot_x, k.a_pilot_y, k.a_pilot_z, a_pilot);
   set3(v, k.n_pilot_x, k.n_pilot_y, k.n_pilot_z, a_pilot / g0);
-  v[k.load_factor] = mass != 0.0 ? -v[k.fwz_aero] / (mass * kSlugToLb) : 0.0;
+  v[k.load_factor] = mass != 0.0 ? v[k.fwz_aero] / (mass * kSlugToLb) : 0.0;
 }
 
 }  // namespace
@@ -379,6 +400,8 @@ void evaluate(const Model& m, State& s, Discrete mode) {
   Frames f = compute_frames(m, s);
   publish_position(m, f, s);
   publish_attitude_and_velocity(m, f, s);
+  publish_orbital_elements(m, s);
+  publish_distance_from_start(m, f, s);
   const auto gmodel = static_cast<GravityModel>(static_cast<int>(v[k.sim_gravity_model]));
   const Vector3d g_ecef = gravitation_ecef(f.r_ecef, m.planet, gmodel);
   v[k.gravity] = g_ecef.norm();

@@ -1,3 +1,4 @@
+#include "libfdm/parse/units.h"
 #include "libfdm/sim/load_parts.h"
 
 namespace sortie {
@@ -63,7 +64,11 @@ void ModelCompiler::aerodynamics(const Element& el) {
       if (info->force) {
         AeroAxes sys = info->system;
         if (name == "SIDE" && have_force_system) sys = a.force_axes;
-        if (frame == "STABILITY" && sys == AeroAxes::kWind) sys = AeroAxes::kStability;
+        // X|Y|Z take their frame from frame= (JSBSim's ProcessAxesNameAndFrame).
+        if (sys == AeroAxes::kBodyXYZ && frame == "STABILITY") sys = AeroAxes::kStability;
+        if (sys == AeroAxes::kBodyXYZ && frame == "WIND") sys = AeroAxes::kWind;
+        if (!frame.empty() && frame != "BODY" && frame != "STABILITY" && frame != "WIND")
+          c.fail("unknown axis frame \"" + frame + "\" (BODY, STABILITY or WIND)");
         if (have_force_system && sys != a.force_axes)
           c.fail("axis " + name + " mixes aerodynamic axis systems");
         a.force_axes = sys;
@@ -73,11 +78,33 @@ void ModelCompiler::aerodynamics(const Element& el) {
       } else if (frame == "WIND") {
         a.moment_axes = MomentAxes::kWind;
       }
-      auto& list = info->force ? a.force[info->index] : a.moment[info->index];
       declare_properties(c);
-      for (const Element* f : c.children_named("function")) list.push_back(fc.compile_named(*f));
+      for (const Element* f : c.children_named("function")) {
+        const bool at_cg = info->force && f->attr_or("apply_at_cg", "false") == "true";
+        auto& list = !info->force ? a.moment[info->index]
+                     : at_cg      ? a.force_at_cg[info->index]
+                                  : a.force[info->index];
+        list.push_back(fc.compile_named(*f));
+      }
     } else if (c.name == "alphalimits" || c.name == "hysteresis_limits") {
-      continue;
+      const std::string unit = c.attr_or("unit", "RAD");
+      const Element* lo = c.child("min");
+      const Element* hi = c.child("max");
+      if (!lo || !hi) c.fail("<" + c.name + "> needs <min> and <max>");
+      const double lo_rad = convert_units(lo->number(), unit, "RAD", lo->loc);
+      const double hi_rad = convert_units(hi->number(), unit, "RAD", hi->loc);
+      if (c.name == "alphalimits") {
+        m.props.set_initial(m.s.alpha_min, lo_rad);
+        m.props.set_initial(m.s.alpha_max, hi_rad);
+      } else {
+        a.hyst_min_rad = lo_rad;
+        a.hyst_max_rad = hi_rad;
+      }
+    } else if (c.name == "aero_ref_pt_shift_x") {
+      const Element* fn = c.child("function");
+      if (!fn) c.fail("<aero_ref_pt_shift_x> needs a <function>");
+      a.rp_shift = fc.compile(*fn);
+      a.has_rp_shift = true;
     } else if (c.name != "property") {
       c.fail("unknown element <" + c.name + "> in <aerodynamics>");
     }

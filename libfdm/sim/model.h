@@ -40,8 +40,11 @@ struct Aerodynamics {
   std::vector<Function> force[3];   // native force axes, summed
   std::vector<Function> moment[3];  // native moment axes, summed
   std::vector<Function> functions;  // other named functions in <aerodynamics>, run first
-  double alpha_max_rad = 0.0;       // JSBSim's hysteresis limits (only published)
-  double alpha_min_rad = 0.0;
+  std::vector<Function> force_at_cg[3];  // apply_at_cg="true": no moment transfer
+  Expr rp_shift;                    // <aero_ref_pt_shift_x> [fraction of the chord]
+  bool has_rp_shift = false;
+  double hyst_min_rad = 0.0;        // <hysteresis_limits> (both zero: no hysteresis)
+  double hyst_max_rad = 0.0;
 };
 
 enum class ForceFrame { kBody, kWind, kLocal, kInertial };

@@ -59,6 +59,9 @@ void apply_initial_conditions(const Model& m, const InitialConditions& ic, State
   s.v[m.s.wind_east] = wind[1];
   s.v[m.s.wind_down] = wind[2];
   s.v[m.s.terrain_elev] = ic.terrain_elevation_ft;
+  Geodetic start = ecef_to_geodetic(ic.r_ecef_ft, m.planet);
+  start.h_ft = 0.0;
+  s.start = {start.lon_rad, start.lat_rad, geodetic_to_ecef(start, m.planet)};
 }
 
 Element read_root(const fs::path& file, const char* expected) {

@@ -325,9 +325,48 @@ namespace sortie {
   X(gear_wow, "gear/wow", kRead)                                                   \
   X(gear_num_units, "gear/num-units", kRead)
 
+// Derived quantities JSBSim publishes beside the core state (aerodynamics extras, orbital
+// elements, distance from the start point).
+#define SORTIE_DERIVED_PROPERTIES(X)                                              \
+  X(alpha_max, "aero/alpha-max-rad", kReadWrite)                                  \
+  X(alpha_min, "aero/alpha-min-rad", kReadWrite)                                  \
+  X(alpha_wing, "aero/alpha-wing-rad", kRead)                                     \
+  X(cl_squared, "aero/cl-squared", kRead)                                         \
+  X(stall_hyst, "aero/stall-hyst-norm", kRead)                                    \
+  X(stall_warn, "systems/stall-warn-norm", kRead)                                 \
+  X(roll_stab_aero, "moments/roll-stab-aero-lbsft", kRead)                        \
+  X(pitch_stab_aero, "moments/pitch-stab-aero-lbsft", kRead)                      \
+  X(yaw_stab_aero, "moments/yaw-stab-aero-lbsft", kRead)                          \
+  X(roll_wind_aero, "moments/roll-wind-aero-lbsft", kRead)                        \
+  X(pitch_wind_aero, "moments/pitch-wind-aero-lbsft", kRead)                      \
+  X(yaw_wind_aero, "moments/yaw-wind-aero-lbsft", kRead)                          \
+  X(orb_h, "orbital/specific-angular-momentum-ft2_sec", kReadWrite)               \
+  X(orb_incl, "orbital/inclination-deg", kReadWrite)                              \
+  X(orb_raan, "orbital/right-ascension-deg", kReadWrite)                          \
+  X(orb_ecc, "orbital/eccentricity", kReadWrite)                                  \
+  X(orb_argp, "orbital/argument-of-perigee-deg", kReadWrite)                      \
+  X(orb_nu, "orbital/true-anomaly-deg", kReadWrite)                               \
+  X(orb_apo, "orbital/apoapsis-radius-ft", kReadWrite)                            \
+  X(orb_peri, "orbital/periapsis-radius-ft", kReadWrite)                          \
+  X(orb_period, "orbital/period-sec", kReadWrite)                                 \
+  X(dist_lat, "position/distance-from-start-lat-mt", kRead)                       \
+  X(dist_lon, "position/distance-from-start-lon-mt", kRead)                       \
+  X(dist_mag, "position/distance-from-start-mag-mt", kRead)                       \
+  X(from_start_n, "position/from-start-neu-n-ft", kRead)                          \
+  X(from_start_e, "position/from-start-neu-e-ft", kRead)                          \
+  X(from_start_u, "position/from-start-neu-u-ft", kRead)                          \
+  X(print_mass, "inertia/print-mass-properties", kWrite)                          \
+  X(tailhook_pos, "gear/tailhook-pos-norm", kReadWrite)                           \
+  X(ground_bumpiness, "ground/bumpiness", kReadWrite)                             \
+  X(ground_max_force, "ground/maximum-force-lbs", kReadWrite)                     \
+  X(ground_rolling_factor, "ground/rolling_friction-factor", kReadWrite)          \
+  X(ground_solid, "ground/solid", kReadWrite)                                     \
+  X(ground_static_factor, "ground/static-friction-factor", kReadWrite)
+
 struct CoreSlots {
 #define SORTIE_DECLARE_SLOT(member, name, flags) PropId member = kNoProp;
   SORTIE_CORE_PROPERTIES(SORTIE_DECLARE_SLOT)
+  SORTIE_DERIVED_PROPERTIES(SORTIE_DECLARE_SLOT)
 #undef SORTIE_DECLARE_SLOT
 };
 

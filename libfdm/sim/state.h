@@ -35,6 +35,13 @@ struct IntegratorHistory {
   std::array<EomDerivative, 5> past;
 };
 
+// Where the run started (JSBSim's IC latitude and longitude, on the reference ellipsoid).
+struct StartPoint {
+  double lon_rad = 0.0;
+  double lat_geod_rad = 0.0;
+  Eigen::Vector3d r_ecef_ft = Eigen::Vector3d::Zero();  // at zero height above the ellipsoid
+};
+
 struct State {
   std::vector<double> v;  // every property value, indexed by PropId
   EomState x;
@@ -45,6 +52,7 @@ struct State {
   long frame = 0;
   bool integration_suspended = false;
   RngStream rng;
+  StartPoint start;
   // The subsystems' own run state (filter and actuator states, engine spool, gear, turbulence).
   SystemsState systems;
   PropulsionState propulsion;

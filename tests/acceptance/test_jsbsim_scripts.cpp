@@ -1,0 +1,60 @@
+// Parity with the JSBSim executable on JSBSim's own aircraft and scripts (issue 3): each script
+// in ../shared/reference/jsbsim/scripts runs with data_output/reference.xml and writes the same
+// files, columns and rows as JSBSim did (outputs/<script>/), every column within 1% of the larger
+// of its range and 0.1% of its largest magnitude in JSBSim's output (angles modulo 360 deg).
+// c1723 is compared up to t = 90 s and f16_test up to t = 120 s: past those times JSBSim's own
+// output moves by more than 0.5% when the empty weight changes by one part in a million.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/support/deck.h"
+
+namespace sortie::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ScriptCase {
+  const char* script;
+  std::vector<const char*> files;  // what JSBSim wrote, relative to --root and outputs/<script>/
+  double t_max;
+};
+
+Deck script_deck(const ScriptCase& c) {
+  const fs::path out = reference_dir() / "jsbsim" / "outputs" / c.script;
+  Deck d{c.script,
+         jsbsim_root_links(),
+         std::string("--script=scripts/") + c.script +
+             ".xml --logdirectivefile=data_output/reference.xml",
+         {}};
+  for (const char* f : c.files) d.outputs.emplace_back(f, out / f);
+  return d;
+}
+
+void check_script(const ScriptCase& c) {
+  Tolerance tol;
+  tol.range_fraction = 0.01;       // 1% of the column's range (issue 3)
+  tol.magnitude_fraction = 0.001;  // or 0.1% of its largest magnitude, whichever is larger
+  tol.t_max = c.t_max;
+  check_parity(script_deck(c), tol);
+}
+
+constexpr double kAll = 1e300;
+
+TEST(JsbsimScripts, C1721) { check_script({"c1721", {"reference.csv"}, kAll}); }
+TEST(JsbsimScripts, C1723) { check_script({"c1723", {"reference.csv"}, 90.0}); }
+TEST(JsbsimScripts, C172Cruise8KWithResets) {
+  check_script({"c172_cruise_8K", {"reference.csv", "reference_0.csv", "reference_1.csv"}, kAll});
+}
+TEST(JsbsimScripts, B737Cruise) {
+  check_script({"737_cruise", {"reference.csv", "737_cruise_output.csv"}, kAll});
+}
+TEST(JsbsimScripts, B737SteadyTurnUpToLinearization) {
+  check_script({"737_cruise_steady_turn_linearize", {"reference.csv"}, kAll});
+}
+TEST(JsbsimScripts, F16Test) { check_script({"f16_test", {"reference.csv"}, 120.0}); }
+TEST(JsbsimScripts, Mk82) { check_script({"mk82_script", {"reference.csv"}, kAll}); }
+
+}  // namespace
+}  // namespace sortie::test
