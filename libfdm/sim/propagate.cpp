@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "libfdm/sim/cvode.h"
 #include "libfdm/sim/dynamics.h"
 
 namespace sortie {
@@ -124,9 +125,14 @@ void integrate_rk4(const Model& m, State& s) {
 
 void initialize_history(State& s) { s.history.past.fill(s.xdot); }
 
-bool integrate(const Model& m, State& s) {
+bool integrate(const Model& m, State& s, std::string& error) {
   const double dt = s.integration_suspended ? 0.0 : s.dt;
   if (dt == 0.0) return true;
+  if (integrator_of(s, m.s.integ_rate_rot) == Integrator::kCvode) {
+    if (!integrate_cvode(m, s, error)) return false;
+    push_history(s);
+    return true;
+  }
   if (integrator_of(s, m.s.integ_rate_rot) == Integrator::kRK4) {
     integrate_rk4(m, s);
     push_history(s);
@@ -141,6 +147,7 @@ bool integrate(const Model& m, State& s) {
   ok = ok && step_multistep(s.x.v_eci, gather(s, &EomDerivative::v_dot), dt,
                             integrator_of(s, m.s.integ_rate_trans));
   s.x.epa += m.planet.rotation_rad_s * dt;
+  if (!ok) error = "unknown integrator selected in simulation/integrator/*";
   return ok;
 }
 

@@ -2,6 +2,8 @@
 // Time integration of the EOM state. JSBSim's integrators (selected per state group by the
 // simulation/integrator/* properties, JSBSim's enum values) use the derivative history in
 // State; RK4 (value 10, our addition) re-evaluates the derivative function within the step.
+#include <string>
+
 #include "libfdm/sim/model.h"
 #include "libfdm/sim/state.h"
 
@@ -19,6 +21,7 @@ enum class Integrator {
   kLocalLinearization = 8,
   kAB5 = 9,
   kRK4 = 10,
+  kCvode = 11,
 };
 
 // Fill the multistep history with the current derivative (JSBSim's InitializeDerivatives).
@@ -26,6 +29,6 @@ void initialize_history(State& s);
 
 // Advance s.x by s.dt using s.xdot and the history (does not re-evaluate the model, except for
 // RK4). Returns false when a selected integrator is unknown.
-bool integrate(const Model& m, State& s);
+bool integrate(const Model& m, State& s, std::string& error);
 
 }  // namespace sortie

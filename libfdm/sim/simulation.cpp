@@ -124,6 +124,8 @@ Simulation Simulation::load(const RunOptions& o) {
   m.props.set_initial(m.s.integ_pos_trans, 4.0);
   m.props.set_initial(m.s.out_enabled, 1.0);
   m.props.set_initial(m.s.P_sl_psf, atmo::kStdSlPressurePsf);
+  m.props.set_initial(m.s.cvode_rtol, 1e-10);
+  m.props.set_initial(m.s.cvode_atol, 1e-8);
   State& s = sim.state_;
   s.v = m.props.initial_values();
   s.dt = o.dt ? *o.dt : (sim.script_ && sim.script_->dt > 0.0 ? sim.script_->dt : 1.0 / 120.0);
@@ -134,15 +136,16 @@ Simulation Simulation::load(const RunOptions& o) {
     sim.xml_->push_back(read_root(src.folder / (init + ".xml"), "initialize"));
     sim.ic_ = parse_initial_conditions(sim.xml_->back(), sim.ic_env_);
   }
-  for (const auto& [name, value] : o.properties) {
-    auto id = m.props.find(name);
-    if (!id) throw LoadError({}, "--property: unknown property \"" + name + "\"");
-    s.v[*id] = value;
-  }
   if (sim.script_) {
     sim.script_state_ = initial_script_state(*sim.script_);
     apply_local_properties(*sim.script_, s.v.data(), {});
     s.t = sim.script_->start_time;
+  }
+  // After the script's local properties, as JSBSim applies --property.
+  for (const auto& [name, value] : o.properties) {
+    auto id = m.props.find(name);
+    if (!id) throw LoadError({}, "--property: unknown property \"" + name + "\"");
+    s.v[*id] = value;
   }
   sim.end_time_ = o.end_time ? *o.end_time : (sim.script_ ? sim.script_->end_time : 0.0);
   const fs::path out_dir = o.output_dir.empty() ? o.root : o.output_dir;
@@ -226,9 +229,9 @@ bool Simulation::step() {
   } else if (s.t > end_time_ + 0.99 * s.dt) {
     keep_going = false;
   }
-  if (!integrate(m, s)) {
-    status_ = RunStatus::kUnsupported;
-    message_ = "unknown integrator selected in simulation/integrator/*";
+  if (std::string error; !integrate(m, s, error)) {
+    status_ = error.rfind("CVODE", 0) == 0 ? RunStatus::kNonFinite : RunStatus::kUnsupported;
+    message_ = error + " at t = " + std::to_string(s.t) + " s";
     return false;
   }
   evaluate(m, s);

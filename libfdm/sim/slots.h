@@ -361,7 +361,9 @@ namespace sortie {
   X(ground_max_force, "ground/maximum-force-lbs", kReadWrite)                     \
   X(ground_rolling_factor, "ground/rolling_friction-factor", kReadWrite)          \
   X(ground_solid, "ground/solid", kReadWrite)                                     \
-  X(ground_static_factor, "ground/static-friction-factor", kReadWrite)
+  X(ground_static_factor, "ground/static-friction-factor", kReadWrite)          \
+  X(cvode_rtol, "simulation/integrator/cvode/rtol", kReadWrite)                   \
+  X(cvode_atol, "simulation/integrator/cvode/atol", kReadWrite)
 
 struct CoreSlots {
 #define SORTIE_DECLARE_SLOT(member, name, flags) PropId member = kNoProp;

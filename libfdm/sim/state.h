@@ -6,6 +6,7 @@
 
 #include "libfdm/model/atmosphere.h"
 #include "libfdm/model/random.h"
+#include "libfdm/sim/cvode.h"
 #include "libfdm/sim/ground_model.h"
 #include "libfdm/sim/propulsion_model.h"
 #include "libfdm/sim/systems_model.h"
@@ -53,6 +54,7 @@ struct State {
   bool integration_suspended = false;
   RngStream rng;
   StartPoint start;
+  CvodeScratch cvode;  // solver memory for integrator 11 (not copied)
   // The subsystems' own run state (filter and actuator states, engine spool, gear, turbulence).
   SystemsState systems;
   PropulsionState propulsion;

@@ -34,6 +34,8 @@ struct Case {
   std::string id;      // Atmos_NN: script scripts/<id>.xml writes <id>.csv
   std::string folder;  // nasa/atmos/<folder>
   std::vector<Check> checks;
+  std::string extra_args = {};  // further sortie run arguments
+  std::string label = {};       // test name when it differs from the id
 };
 
 constexpr const char* kPosWhy = "issue tolerance; SIM 04 and SIM 05 agree to 1e-2 ft, 4e-8 deg";
@@ -90,6 +92,11 @@ std::vector<Case> all_cases() {
                1e-4,
                "issue tolerance vs the exact (Jacobi elliptic) solution; JSBSim AB4 1 kHz: 3.2e-7");
   cases.push_back(c02);
+  // The same tumbling brick with SUNDIALS CVODE (our integrator 11) at its default tolerances.
+  Case c02cv = c02;
+  c02cv.extra_args = "--property=simulation/integrator/rate/rotational=11";
+  c02cv.label = "Atmos_02_cvode";
+  cases.push_back(c02cv);
 
   // Damping on air-relative rates (JSBSim's p-aero) is the SIM 05/06 family; SIM 01/02/04 damp
   // inertial rates and differ from it by 3.3e-3 deg/s and 0.09 deg.
@@ -112,7 +119,7 @@ std::vector<Case> all_cases() {
 }
 
 // gtest prints a parameter that fails; name the case instead of dumping its bytes.
-void PrintTo(const Case& c, std::ostream* os) { *os << c.id; }
+void PrintTo(const Case& c, std::ostream* os) { *os << (c.label.empty() ? c.id : c.label); }
 
 // The exact brick rates (rad/s, header-less) as a table of NESC-named columns in deg/s.
 Table exact_brick_rates(const fs::path& file) {
@@ -232,7 +239,8 @@ TEST_P(NasaCase, MatchesReference) {
 
   const fs::path root = make_run_root(c.id, deck);
   const std::string cmd =
-      quoted(exe) + " run --script=scripts/" + c.id + ".xml --root=" + quoted(root);
+      quoted(exe) + " run --script=scripts/" + c.id + ".xml --root=" + quoted(root) + " " +
+      c.extra_args;
   const CommandResult r = run_command(cmd, root);
   ASSERT_EQ(r.exit_code, 0) << c.id << ": `" << cmd << "` failed (" << exit_text(r.exit_code)
                             << "):\n"
@@ -250,7 +258,9 @@ TEST_P(NasaCase, MatchesReference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Nesc, NasaCase, ::testing::ValuesIn(all_cases()),
-                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.id; });
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.label.empty() ? info.param.id : info.param.label;
+                         });
 
 }  // namespace
 }  // namespace sortie::test
