@@ -55,6 +55,8 @@ function(sortie_add_test name)
 endfunction()
 
 add_subdirectory(libfdm)
+add_subdirectory(trim)
+add_subdirectory(linearize)
 add_subdirectory(cli)
 add_subdirectory(bench)
 add_subdirectory(tests)

@@ -6,6 +6,22 @@
 
 namespace sortie {
 
+namespace {
+
+// atmosphere/override/* written by the model's own functions (evaluated here, first).
+void apply_atmosphere_overrides(const Model& m, State& s, AtmosphereInputs& in) {
+  using A = Model::AtmosphereOverride;
+  for (const auto& o : m.atmosphere_functions) {
+    const double x = o.fn.expr.eval(s.v.data(), s.rng);
+    s.v[o.fn.output] = x;
+    if (o.kind == A::kTemperature) in.override_temperature_r = x;
+    if (o.kind == A::kPressure) in.override_pressure_psf = x;
+    if (o.kind == A::kDensity) in.override_density_slug_ft3 = x;
+  }
+}
+
+}  // namespace
+
 void run_atmosphere(const Model& m, State& s) {
   const CoreSlots& k = m.s;
   auto& v = s.v;
@@ -14,6 +30,7 @@ void run_atmosphere(const Model& m, State& s) {
   in.sea_level.graded_delta_t_r = s.atmosphere.built_for.graded_delta_t_r;
   in.sea_level.p_sl_psf = v[k.P_sl_psf];
   in.vapor_mass_fraction = s.vapor_mass_fraction;
+  apply_atmosphere_overrides(m, s, in);
   if (sea_level_changed(s.atmosphere, in)) s.atmosphere = make_atmosphere_config(in.sea_level);
   const AirState a = evaluate_atmosphere(s.atmosphere, in, v[k.h_sl]);
   v[k.T_R] = a.temperature_r;

@@ -165,7 +165,16 @@ void ModelCompiler::systems(const Element& el) {
   for (const auto& c : el.children) {
     if (c.name == "property" || c.name == "documentation" || c.name == "sensor_group") continue;
     if (c.name == "function") {
-      m.system_functions.push_back(fc.compile_named(c));
+      Function f = fc.compile_named(c);
+      using A = Model::AtmosphereOverride;
+      if (f.name == "atmosphere/override/temperature")
+        m.atmosphere_functions.push_back({A::kTemperature, std::move(f)});
+      else if (f.name == "atmosphere/override/pressure")
+        m.atmosphere_functions.push_back({A::kPressure, std::move(f)});
+      else if (f.name == "atmosphere/override/density")
+        m.atmosphere_functions.push_back({A::kDensity, std::move(f)});
+      else
+        m.system_functions.push_back(std::move(f));
       continue;
     }
     if (c.name != "channel") c.fail("unknown element <" + c.name + "> in <" + el.name + ">");

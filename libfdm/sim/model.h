@@ -72,6 +72,14 @@ struct Model {
   Aerodynamics aero;
   std::vector<ExternalForce> external;
   std::vector<Function> system_functions;   // <function> at the top level or in systems
+  // Functions whose output is atmosphere/override/{temperature,pressure,density} [R, psf,
+  // slug/ft^3]: run at the start of the atmosphere stage so the override applies to the same
+  // evaluation (JSBSim reads such a property set by a function one frame late).
+  struct AtmosphereOverride {
+    enum Kind { kTemperature, kPressure, kDensity } kind;
+    Function fn;
+  };
+  std::vector<AtmosphereOverride> atmosphere_functions;
   std::vector<FcsFunction> fcs;             // in execution order
   std::vector<const char*> notes;           // load-time remarks printed by the CLI
   struct Contact {
