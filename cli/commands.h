@@ -5,4 +5,6 @@
 namespace sortie::cli {
 int run_command(const std::vector<std::string>& args);
 int catalog_command(const std::vector<std::string>& args);
+int trim_command(const std::vector<std::string>& args);
+int linearize_command(const std::vector<std::string>& args);
 }  // namespace sortie::cli

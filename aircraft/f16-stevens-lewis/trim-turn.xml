@@ -1,0 +1,25 @@
+<?xml version="1.0"?>
+<!-- Stevens & Lewis Table 3.6-3, 0.3 rad/s coordinated turn at 502 ft/s, sea level:
+     Use: sortie trim, with root "." aircraft "f16-stevens-lewis" and spec "aircraft/f16-stevens-lewis/trim-turn.xml". -->
+<trim algorithm="slsqp">
+  <vt unit="FT/SEC"> 502.0 </vt>
+  <altitude unit="FT"> 0.0 </altitude>
+  <psi unit="RAD"> 0.0 </psi>
+  <turn_rate unit="RAD/SEC"> 0.3 </turn_rate>
+  <variable name="phi" lower="-1.55" upper="1.55" initial="1.0"/>
+  <!-- coordinated: no body side force -->
+  <target name="accelerations/Ny" value="0.0" tolerance="1e-9"/>
+  <variable name="fcs/throttle-cmd-norm" lower="0.0" upper="1.2" initial="0.5"/>
+  <variable name="fcs/elevator-cmd-norm" lower="-1.0" upper="1.0" initial="0.0"/>
+  <variable name="fcs/aileron-cmd-norm" lower="-1.0" upper="1.0" initial="0.0"/>
+  <variable name="fcs/rudder-cmd-norm" lower="-1.0" upper="1.0" initial="0.0"/>
+  <variable name="alpha" lower="-0.17" upper="0.78" initial="0.05"/>
+  <variable name="beta" lower="-0.5" upper="0.5" initial="0.0"/>
+  <variable name="theta" lower="-1.5" upper="1.5" initial="0.05"/>
+  <!-- the engine's power lag: power free, its rate (book PDOT) held at zero -->
+  <state value="propulsion/engine/power-pct" rate="propulsion/engine/power-rate-pct_sec" lower="0" upper="110"/>
+  <target name="udot" tolerance="1e-6"/> <target name="vdot" tolerance="1e-6"/>
+  <target name="wdot" tolerance="1e-6"/> <target name="pdot" tolerance="1e-7"/>
+  <target name="qdot" tolerance="1e-7"/> <target name="rdot" tolerance="1e-7"/>
+  <target name="flight-path/gamma-rad" value="0.0" tolerance="1e-9"/>
+</trim>

@@ -1,0 +1,250 @@
+#include "linearize/linearize.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "libfdm/model/geodesy.h"
+#include "libfdm/sim/dynamics.h"
+#include "libfdm/sim/frames.h"
+
+namespace sortie::lin {
+
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+enum Flight { kVt, kAlpha, kTheta, kQ, kBeta, kPhi, kP, kPsi, kR, kLat, kLon, kAlt, kFlightCount };
+constexpr const char* kFlightNames[] = {"Vt", "Alpha", "Theta", "Q", "Beta", "Phi",
+                                        "P", "Psi", "R", "Latitude", "Longitude", "Alt"};
+constexpr const char* kFlightUnits[] = {"ft/s", "rad", "rad", "rad/s", "rad", "rad",
+                                        "rad/s", "rad", "rad/s", "rad", "rad", "ft"};
+
+// The flight states of an evaluated state (geocentric latitude, as JSBSim's state space).
+std::array<double, kFlightCount> flight_of(const Model& m, const State& s) {
+  const auto& v = s.v;
+  const CoreSlots& k = m.s;
+  return {v[k.vt], v[k.alpha], v[k.theta], v[k.q], v[k.beta], v[k.phi], v[k.p], v[k.psi], v[k.r],
+          v[k.lat_gc_rad], v[k.lon_rad], v[k.h_sl]};
+}
+
+// Write the flight states into the EOM state (Earth-relative rates, wind kept).
+void set_flight(const Model& m, const std::array<double, kFlightCount>& f, State& s) {
+  const CoreSlots& k = m.s;
+  const Vector3d omega(0.0, 0.0, m.planet.rotation_rad_s);
+  const Matrix3d Ti2ec = eci_to_ecef(s.x.epa);
+  const Vector3d r_old = Ti2ec * s.x.r_eci;
+  const double sl = sea_level_radius(r_old, m.planet);
+  const Vector3d r_ecef = geocentric_to_ecef(f[kLat], f[kLon], sl + f[kAlt]);
+  const double sl_new = sea_level_radius(r_ecef, m.planet);
+  const Vector3d r = geocentric_to_ecef(f[kLat], f[kLon], sl_new + f[kAlt]);
+  s.x.r_eci = Ti2ec.transpose() * r;
+  const Matrix3d Tec2l = ned_to_ecef(r, m.planet).transpose();
+  const Matrix3d Tl2b = quat_to_matrix(euler_to_quat(f[kPhi], f[kTheta], f[kPsi]));
+  const Matrix3d Ti2b = Tl2b * (Tec2l * Ti2ec);
+  s.x.q_i2b = matrix_to_quat(Ti2b);
+  const double ca = std::cos(f[kAlpha]), sa = std::sin(f[kAlpha]);
+  const double cb = std::cos(f[kBeta]), sb = std::sin(f[kBeta]);
+  const Vector3d wind(s.v[k.wind_north], s.v[k.wind_east], s.v[k.wind_down]);
+  const Vector3d uvw = f[kVt] * Vector3d(ca * cb, sb, sa * cb) + Tl2b * wind;
+  s.x.v_eci = Ti2b.transpose() * uvw + omega.cross(s.x.r_eci);
+  s.x.w_bi = Vector3d(f[kP], f[kQ], f[kR]) + Ti2b * omega;
+}
+
+// Time derivatives of the flight states from an evaluated state.
+std::array<double, kFlightCount> flight_rates(const Model& m, const State& s) {
+  const auto& v = s.v;
+  const CoreSlots& k = m.s;
+  const double u = v[k.u_aero], vv = v[k.v_aero], w = v[k.w_aero];
+  const double ud = v[k.udot], vd = v[k.vdot], wd = v[k.wdot];
+  const double vt = std::sqrt(u * u + vv * vv + w * w), uw2 = u * u + w * w;
+  const double vtdot = (u * ud + vv * vd + w * wd) / vt;
+  const double adot = (u * wd - w * ud) / uw2;
+  const double bdot = (vd * vt - vv * vtdot) / (vt * std::sqrt(uw2));
+  const double radius = v[k.radius];
+  return {vtdot, adot, v[k.thetadot], v[k.qdot], bdot, v[k.phidot], v[k.pdot], v[k.psidot],
+          v[k.rdot], v[k.v_north] / radius, v[k.v_east] / (radius * std::cos(v[k.lat_gc_rad])),
+          v[k.hdot]};
+}
+
+struct Layout {
+  std::vector<int> flight;          // flight index per state (-1: a property state)
+  std::vector<PropId> prop, rate;   // property states
+  std::vector<PropId> inputs, outputs;
+};
+
+PropId require(const Model& m, const std::string& name) {
+  auto id = m.props.find(name);
+  if (!id || !m.props.info(*id).defined) throw std::invalid_argument("linearize: unknown property \"" + name + "\"");
+  return *id;
+}
+
+// f(x, u) and y(x, u) at one perturbed point.
+void eval_point(const Model& m, const State& base, const Layout& L, const Eigen::VectorXd& x,
+                const Eigen::VectorXd& uu, Eigen::VectorXd& xd, Eigen::VectorXd& y) {
+  State s = base;
+  auto f = flight_of(m, base);
+  for (std::size_t i = 0; i < L.flight.size(); ++i)
+    if (L.flight[i] >= 0) f[L.flight[i]] = x[static_cast<long>(i)];
+  for (std::size_t i = 0; i < L.prop.size(); ++i) s.v[L.prop[i]] = x[static_cast<long>(L.flight.size() - L.prop.size() + i)];
+  for (std::size_t i = 0; i < L.inputs.size(); ++i) s.v[L.inputs[i]] = uu[static_cast<long>(i)];
+  set_flight(m, f, s);
+  evaluate(m, s);
+  evaluate(m, s);  // alpha-dot and beta-dot read the accelerations of the previous pass
+  const auto r = flight_rates(m, s);
+  const std::size_t nf = L.flight.size() - L.prop.size();
+  xd.resize(static_cast<long>(L.flight.size()));
+  for (std::size_t i = 0; i < nf; ++i) xd[static_cast<long>(i)] = r[L.flight[i]];
+  for (std::size_t i = 0; i < L.rate.size(); ++i) xd[static_cast<long>(nf + i)] = s.v[L.rate[i]];
+  if (L.outputs.empty()) {
+    y = x;
+  } else {
+    y.resize(static_cast<long>(L.outputs.size()));
+    for (std::size_t i = 0; i < L.outputs.size(); ++i) y[static_cast<long>(i)] = s.v[L.outputs[i]];
+  }
+}
+
+}  // namespace
+
+StateSpace linearize(const Model& m, const State& point, const Selection& sel) {
+  StateSpace ss;
+  ss.name = m.name;
+  Layout L;
+  for (const auto& n : sel.states) {
+    int idx = -1;
+    for (int i = 0; i < kFlightCount; ++i)
+      if (n == kFlightNames[i]) idx = i;
+    if (idx < 0) throw std::invalid_argument("linearize: unknown state \"" + n + "\" (Vt Alpha Theta Q Beta Phi P Psi R Latitude Longitude Alt)");
+    L.flight.push_back(idx);
+    ss.states.push_back(n);
+    ss.state_units.push_back(kFlightUnits[idx]);
+  }
+  for (const auto& [value, rate] : sel.property_states) {
+    L.flight.push_back(-1);
+    L.prop.push_back(require(m, value));
+    L.rate.push_back(require(m, rate));
+    ss.states.push_back(value);
+    ss.state_units.push_back("");
+  }
+  for (const auto& n : sel.inputs) {
+    L.inputs.push_back(require(m, n));
+    ss.inputs.push_back(n);
+    ss.input_units.push_back("");
+  }
+  for (const auto& n : sel.outputs) {
+    L.outputs.push_back(require(m, n));
+    ss.outputs.push_back(n);
+    ss.output_units.push_back("");
+  }
+  if (sel.outputs.empty()) {
+    ss.outputs = ss.states;
+    ss.output_units = ss.state_units;
+  }
+  const long nx = static_cast<long>(ss.states.size()), nu = static_cast<long>(ss.inputs.size());
+  // The operating point.
+  const auto f0 = flight_of(m, point);
+  ss.x0.resize(nx);
+  for (long i = 0; i < nx; ++i) {
+    const std::size_t iu = static_cast<std::size_t>(i);
+    ss.x0[i] = L.flight[iu] >= 0 ? f0[L.flight[iu]] : point.v[L.prop[iu - (L.flight.size() - L.prop.size())]];
+  }
+  ss.u0.resize(nu);
+  for (long i = 0; i < nu; ++i) ss.u0[i] = point.v[L.inputs[static_cast<std::size_t>(i)]];
+  Eigen::VectorXd xd0, y0;
+  eval_point(m, point, L, ss.x0, ss.u0, xd0, y0);
+  ss.y0 = y0;
+  const long ny = y0.size();
+  ss.A.resize(nx, nx);
+  ss.B.resize(nx, nu);
+  ss.C.resize(ny, nx);
+  ss.D.resize(ny, nu);
+  // Central difference in one variable (column j of [x u]); Richardson combines h and h/2.
+  auto column = [&](bool is_input, long j, Eigen::VectorXd& dxd, Eigen::VectorXd& dy) {
+    const double v0 = is_input ? ss.u0[j] : ss.x0[j];
+    const double floor = is_input ? 1.0 : (ss.state_units[static_cast<std::size_t>(j)] == "ft" ? 100.0 : 1.0);
+    const double h = sel.relative_step * std::max(std::abs(v0), floor);
+    auto diff = [&](double step, Eigen::VectorXd& a, Eigen::VectorXd& b) {
+      Eigen::VectorXd x = ss.x0, u = ss.u0, xp, yp, xm, ym;
+      (is_input ? u[j] : x[j]) = v0 + step;
+      eval_point(m, point, L, x, u, xp, yp);
+      (is_input ? u[j] : x[j]) = v0 - step;
+      eval_point(m, point, L, x, u, xm, ym);
+      a = (xp - xm) / (2.0 * step);
+      b = (yp - ym) / (2.0 * step);
+    };
+    diff(h, dxd, dy);
+    if (sel.richardson) {
+      Eigen::VectorXd a2, b2;
+      diff(0.5 * h, a2, b2);
+      dxd = (4.0 * a2 - dxd) / 3.0;
+      dy = (4.0 * b2 - dy) / 3.0;
+    }
+  };
+  for (long j = 0; j < nx; ++j) {
+    Eigen::VectorXd a, c;
+    column(false, j, a, c);
+    ss.A.col(j) = a;
+    ss.C.col(j) = c;
+  }
+  for (long j = 0; j < nu; ++j) {
+    Eigen::VectorXd b, d;
+    column(true, j, b, d);
+    ss.B.col(j) = b;
+    ss.D.col(j) = d;
+  }
+  return ss;
+}
+
+StateSpace subset(const StateSpace& ss, const std::vector<std::string>& states,
+                  const std::vector<std::string>& inputs) {
+  std::vector<long> xi, ui;
+  for (std::size_t i = 0; i < ss.states.size(); ++i)
+    for (const auto& n : states)
+      if (ss.states[i] == n) xi.push_back(static_cast<long>(i));
+  for (std::size_t i = 0; i < ss.inputs.size(); ++i)
+    for (const auto& n : inputs)
+      if (ss.inputs[i] == n) ui.push_back(static_cast<long>(i));
+  const bool y_is_x = ss.outputs == ss.states;
+  StateSpace out;
+  out.name = ss.name;
+  for (long i : xi) out.states.push_back(ss.states[static_cast<std::size_t>(i)]), out.state_units.push_back(ss.state_units[static_cast<std::size_t>(i)]);
+  for (long i : ui) out.inputs.push_back(ss.inputs[static_cast<std::size_t>(i)]), out.input_units.push_back(ss.input_units[static_cast<std::size_t>(i)]);
+  std::vector<long> yi;
+  if (y_is_x) {
+    yi = xi;
+    out.outputs = out.states;
+    out.output_units = out.state_units;
+  } else {
+    for (long i = 0; i < static_cast<long>(ss.outputs.size()); ++i) yi.push_back(i);
+    out.outputs = ss.outputs;
+    out.output_units = ss.output_units;
+  }
+  const long nx = static_cast<long>(xi.size()), nu = static_cast<long>(ui.size()), ny = static_cast<long>(yi.size());
+  out.A.resize(nx, nx); out.B.resize(nx, nu); out.C.resize(ny, nx); out.D.resize(ny, nu);
+  out.x0.resize(nx); out.u0.resize(nu); out.y0.resize(ny);
+  for (long r = 0; r < nx; ++r) {
+    out.x0[r] = ss.x0[xi[r]];
+    for (long c = 0; c < nx; ++c) out.A(r, c) = ss.A(xi[r], xi[c]);
+    for (long c = 0; c < nu; ++c) out.B(r, c) = ss.B(xi[r], ui[c]);
+  }
+  for (long c = 0; c < nu; ++c) out.u0[c] = ss.u0[ui[c]];
+  for (long r = 0; r < ny; ++r) {
+    out.y0[r] = ss.y0[yi[r]];
+    for (long c = 0; c < nx; ++c) out.C(r, c) = ss.C(yi[r], xi[c]);
+    for (long c = 0; c < nu; ++c) out.D(r, c) = ss.D(yi[r], ui[c]);
+  }
+  return out;
+}
+
+StateSpace longitudinal(const StateSpace& ss) {
+  std::vector<std::string> x = {"Vt", "Alpha", "Theta", "Q", "Alt"};
+  for (const auto& n : ss.states)
+    if (n.find('/') != std::string::npos) x.push_back(n);
+  return subset(ss, x, {"fcs/throttle-cmd-norm", "fcs/elevator-cmd-norm"});
+}
+
+StateSpace lateral(const StateSpace& ss) {
+  return subset(ss, {"Beta", "Phi", "P", "Psi", "R"}, {"fcs/aileron-cmd-norm", "fcs/rudder-cmd-norm"});
+}
+
+}  // namespace sortie::lin

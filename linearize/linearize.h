@@ -1,0 +1,65 @@
+#pragma once
+// Linearization about an operating point: central differences of the true state derivative
+// (libfdm's evaluate; nothing steps time), steps relative to each variable, optional Richardson
+// extrapolation. Attitude is carried as Euler angles, so the quaternion's redundant direction
+// never enters. Defaults are JSBSim's state set (Vt Alpha Theta Q Beta Phi P Psi R Latitude
+// Longitude Alt) and its four command inputs, with y = x, so results compare with JSBSim's.
+#include <Eigen/Dense>
+#include <complex>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "libfdm/sim/model.h"
+#include "libfdm/sim/state.h"
+
+namespace sortie::lin {
+
+struct Selection {
+  // Flight states by JSBSim name (Vt Alpha Theta Q Beta Phi P Psi R Latitude Longitude Alt).
+  std::vector<std::string> states = {"Vt", "Alpha", "Theta", "Q", "Beta", "Phi",
+                                     "P", "Psi", "R", "Latitude", "Longitude", "Alt"};
+  // States the model carries as properties, with the property holding their rate.
+  std::vector<std::pair<std::string, std::string>> property_states;
+  std::vector<std::string> inputs = {"fcs/throttle-cmd-norm", "fcs/aileron-cmd-norm",
+                                     "fcs/elevator-cmd-norm", "fcs/rudder-cmd-norm"};
+  std::vector<std::string> outputs;  // properties; empty: y = x (C = I, D = 0)
+  double relative_step = 1e-4;       // step = relative_step * max(|value|, floor)
+  bool richardson = false;           // combine steps h and h/2 (4th order)
+};
+
+struct StateSpace {
+  std::string name;  // the aircraft's
+  std::vector<std::string> states, inputs, outputs;
+  std::vector<std::string> state_units, input_units, output_units;
+  Eigen::VectorXd x0, u0, y0;
+  Eigen::MatrixXd A, B, C, D;
+};
+
+struct Mode {
+  std::complex<double> eigenvalue;  // [1/s]
+  double natural_frequency = 0.0;   // [rad/s]
+  double damping = 0.0;             // [-]
+  double period = 0.0;              // [s], 0 for a real root
+  double time_to_half = 0.0;        // [s] (stable), or time to double (unstable)
+  bool unstable = false;
+  std::string name;                 // short period, phugoid, dutch roll, roll subsidence, spiral, ...
+};
+
+// Throws std::invalid_argument for unknown state names or properties.
+StateSpace linearize(const Model& m, const State& point, const Selection& sel);
+// The longitudinal (Vt Alpha Theta Q Alt + property states) and lateral-directional
+// (Beta Phi P Psi R) subsets, with their inputs (throttle, elevator / aileron, rudder).
+StateSpace longitudinal(const StateSpace& ss);
+StateSpace lateral(const StateSpace& ss);
+StateSpace subset(const StateSpace& ss, const std::vector<std::string>& states,
+                  const std::vector<std::string>& inputs);
+// Eigenvalues of A with frequencies, damping and names (names from the state participation).
+std::vector<Mode> modes(const StateSpace& ss);
+
+std::string to_json(const StateSpace& ss, const std::vector<Mode>& modes);
+void write_mat(const StateSpace& ss, const std::vector<Mode>& modes, const std::filesystem::path& file);
+// JSBSim's <aircraft>_lin.sce (Scicoslab syslin), in JSBSim's layout.
+void write_sce(const StateSpace& ss, const std::filesystem::path& file);
+
+}  // namespace sortie::lin
