@@ -47,6 +47,8 @@ struct Search {
   bool best_within = false;
   bool out_of_time = false;
   int nlopt_calls = 0;
+  int since_improvement = 0;  // NLopt calls since the best cost of this start last dropped
+  double start_best = 1e300;
 
   // Objective for NLopt (gradient by central differences when asked).
   double objective(const std::vector<double>& x, std::vector<double>& grad) {
@@ -68,6 +70,13 @@ struct Search {
       best_cost = c;
       best_x = x;
       best_within = within;
+    }
+    // A start that stalls (SLSQP circling a kink of a table or a switch) gives way to the next.
+    if (c < start_best * (1.0 - 1e-9)) {
+      start_best = c;
+      since_improvement = 0;
+    } else if (++since_improvement > 200) {
+      throw nlopt::forced_stop();
     }
     if (!grad.empty()) {
       std::vector<double> xx = x;
@@ -91,6 +100,8 @@ struct Search {
 
   void run_nlopt(std::vector<double> x) {
     const std::size_t n = p.n();
+    since_improvement = 0;
+    start_best = 1e300;
     nlopt::algorithm alg = nlopt::LD_SLSQP;
     switch (spec.algorithm) {
       case Algorithm::kSlsqp: alg = nlopt::LD_SLSQP; break;

@@ -66,7 +66,7 @@ struct TrimSpec {
   std::optional<double> alpha, beta, phi, theta;  // when not free
   double phidot = 0.0, thetadot = 0.0, psidot = 0.0;  // [rad/s]
   Algorithm algorithm = Algorithm::kSlsqp;
-  int max_evaluations = 20000;  // per start
+  int max_evaluations = 3000;   // optimiser objective calls per start
   double max_seconds = 5.0;     // all starts together
   int starts = 6;               // multi-start when a start fails
   bool polish = true;           // Gauss-Newton steps after the optimiser

@@ -1,0 +1,72 @@
+// Median time per trim point and per linearization over an envelope sweep of the bundled
+// Stevens & Lewis F-16 (level flight, speed x altitude, each point warm-started from the
+// previous one), and the same points cold-started. c172x and 737 sweeps join when their
+// engines land (issue 3). Run: build/bench/bench_trim [points_per_axis]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "libfdm/parse/element.h"
+#include "libfdm/sim/simulation.h"
+#include "linearize/linearize.h"
+#include "trim/spec_xml.h"
+#include "trim/trim.h"
+
+using namespace sortie;
+using Clock = std::chrono::steady_clock;
+
+static double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::atoi(argv[1]) : 20;
+  RunOptions o;
+  o.root = SORTIE_SOURCE_DIR;
+  o.aircraft = "f16-stevens-lewis";
+  o.outputs = false;
+  Simulation sim = Simulation::load(o);
+  sim.run_ic();
+  Element el = parse_xml_file(std::filesystem::path(SORTIE_SOURCE_DIR) / "aircraft/f16-stevens-lewis/trim-level.xml");
+  const trim::TrimSpec base = trim::parse_trim_element(el, sim.model(), sim.state());
+  std::vector<double> warm_t, cold_t, lin_t;
+  std::vector<int> warm_evals;
+  int failed = 0;
+  std::vector<std::pair<std::string, double>> warm;
+  lin::Selection sel;
+  sel.property_states = {{"propulsion/engine/power-pct", "propulsion/engine/power-rate-pct_sec"}};
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      trim::TrimSpec s = base;
+      s.h_sl_ft = 30000.0 * i / std::max(1, n - 1);
+      s.vt_fps = 400.0 + 500.0 * j / std::max(1, n - 1);
+      trim::TrimSpec cold = s;
+      for (auto& v : s.variables)
+        for (const auto& [name, x] : warm)
+          if (name == v.name) v.initial = x;
+      trim::TrimResult r = trim::solve(sim.model(), sim.state(), s);
+      warm_t.push_back(r.seconds);
+      warm_evals.push_back(r.iterations);
+      if (!r.converged) {
+        ++failed;
+        continue;
+      }
+      warm = r.variables;
+      cold_t.push_back(trim::solve(sim.model(), sim.state(), cold).seconds);
+      const auto t0 = Clock::now();
+      const lin::StateSpace ss = lin::linearize(sim.model(), r.state, sel);
+      lin_t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+      (void)ss;
+    }
+  std::vector<double> ev(warm_evals.begin(), warm_evals.end());
+  std::printf("# build/bench/bench_trim %d   (F-16 level trims, h 0..30000 ft x vt 400..900 ft/s)\n", n);
+  std::printf("points %d, failed %d\n", n * n, failed);
+  std::printf("median trim time, warm-started: %.3f ms (median %.0f evaluations)\n", 1e3 * median(warm_t), median(ev));
+  std::printf("median trim time, cold-started: %.3f ms\n", 1e3 * median(cold_t));
+  std::printf("median linearization time (13 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
+  return failed == 0 ? 0 : 1;
+}
