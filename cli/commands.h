@@ -5,4 +5,5 @@
 namespace sortie::cli {
 int run_command(const std::vector<std::string>& args);
 int catalog_command(const std::vector<std::string>& args);
+int check_model_command(const std::vector<std::string>& args);
 }  // namespace sortie::cli

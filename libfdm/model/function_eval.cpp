@@ -233,6 +233,12 @@ double table(const ExprProgram& p, const Expr::Node& n, Args& a) {
   return p.tables[static_cast<std::size_t>(n.ref)].lookup_dim(keys);
 }
 
+double dml_table(const ExprProgram& p, const Expr::Node& n, Args& a) {
+  double keys[kDmlMaxDims];
+  for (std::uint32_t k = 0; k < n.nargs; ++k) keys[k] = a.next();
+  return p.dml_tables[static_cast<std::size_t>(n.ref)].lookup(keys);
+}
+
 }  // namespace
 
 double eval_node(const ExprProgram& p, std::uint32_t i, const double* v, RngStream& rng) {
@@ -247,6 +253,8 @@ double eval_node(const ExprProgram& p, std::uint32_t i, const double* v, RngStre
       return -v[n.ref];
     case Op::kTable:
       return table(p, n, a);
+    case Op::kDavemlTable:
+      return dml_table(p, n, a);
     case Op::kProduct:
     case Op::kSum:
     case Op::kAvg:

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "libfdm/model/daveml_table.h"
 #include "libfdm/model/function.h"
 #include "libfdm/model/table.h"
 
@@ -66,6 +67,7 @@ enum class Op : std::uint8_t {
   kRotGammaLocal,
   kBfToWf,
   kWfToBf,
+  kDavemlTable,  // ref: index into ExprProgram::dml_tables; one argument per axis
 };
 
 struct Expr::Node {
@@ -80,6 +82,7 @@ struct Expr::Node {
 struct ExprProgram {
   std::vector<Expr::Node> nodes;  // root is nodes[0]
   std::vector<Table> tables;
+  std::vector<DmlTable> dml_tables;  // DAVE-ML tables (daveml_table.h)
   std::vector<std::uint32_t> args;  // node indices of arguments, for random access
 };
 

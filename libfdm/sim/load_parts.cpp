@@ -1,5 +1,7 @@
 #include "libfdm/sim/load_parts.h"
 
+#include "libfdm/sim/daveml_hook.h"
+
 #include <algorithm>
 
 #include "libfdm/parse/units.h"
@@ -110,6 +112,13 @@ void ModelCompiler::metrics(const Element& el) {
 }
 
 void ModelCompiler::mass_balance(const Element& el) {
+  if (el.child("daveml")) {  // DAVE-ML mass properties, evaluated once (daveml_hook.h)
+    const CoreSlots& k = m.s;
+    const Eigen::Vector3d rp(m.props.info(k.rp_x).initial, m.props.info(k.rp_y).initial,
+                             m.props.info(k.rp_z).initial);
+    included.push_back(expand_daveml_mass_balance(el, aircraft_dir, rp));
+    return mass_balance(included.back());
+  }
   MassBalance& mb = m.mass;
   auto get = [&](const char* n) { return el.child_number_in_or(n, "SLUG*FT2", 0.0); };
   const double ixx = get("ixx"), iyy = get("iyy"), izz = get("izz");

@@ -1,5 +1,6 @@
 #include <cctype>
 
+#include "libfdm/sim/daveml_hook.h"
 #include "libfdm/sim/load_parts.h"
 
 namespace sortie {
@@ -57,6 +58,8 @@ void ModelCompiler::aerodynamics(const Element& el) {
   for (const auto& c : el.children) {
     if (c.name == "function") {
       a.functions.push_back(fc.compile_named(c));
+    } else if (c.name == "daveml") {
+      append_daveml(c, aircraft_dir, m.props, a.functions);
     } else if (c.name == "axis") {
       const std::string name = c.attr_or("name", "");
       const AxisInfo* info = nullptr;
@@ -166,6 +169,10 @@ void ModelCompiler::systems(const Element& el) {
     if (c.name == "property" || c.name == "documentation" || c.name == "sensor_group") continue;
     if (c.name == "function") {
       m.system_functions.push_back(fc.compile_named(c));
+      continue;
+    }
+    if (c.name == "daveml") {
+      append_daveml(c, aircraft_dir, m.props, m.system_functions);
       continue;
     }
     if (c.name != "channel") c.fail("unknown element <" + c.name + "> in <" + el.name + ">");
