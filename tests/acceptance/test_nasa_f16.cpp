@@ -1,0 +1,259 @@
+// The NESC F-16 from NASA's DAVE-ML package (../shared/reference/nasa/models/F16_package):
+// every checkData shot of F16_aero.dml and F16_prop.dml (as tabulated in
+// nasa/F16_*_checkcases.csv) within the file's own tolerance, `sortie check-model` on both, and
+// check case Atmos_11 (trim at 10,013 ft, then 180 s open loop) on tests/acceptance/nasa's f16 deck.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "libfdm/model/daveml.h"
+#include "libfdm/sim/simulation.h"
+#include "tests/support/csv.h"
+#include "tests/support/reference.h"
+
+namespace sortie::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path f16_dir() { return reference_dir() / "nasa/models/F16_package/F16_S119_source"; }
+
+// One CSV line split at commas outside double quotes.
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"') quoted = !quoted;
+    else if (c == ',' && !quoted) out.emplace_back();
+    else if (c != '\r') out.back().push_back(c);
+  }
+  return out;
+}
+
+// "in:angleOfAttack [deg]" -> {"in", "angleOfAttack"}
+std::pair<std::string, std::string> column_kind(const std::string& h) {
+  const auto colon = h.find(':');
+  if (colon == std::string::npos) return {"", h};
+  std::string name = h.substr(colon + 1);
+  name = name.substr(0, name.find(' '));
+  return {h.substr(0, colon), name};
+}
+
+// Every row of the check-case table, evaluated by our compiled model.
+void check_table(const std::string& dml, const std::string& csv, std::size_t want_rows) {
+  PropertyRegistry props;
+  const DmlModel m = load_daveml(f16_dir() / dml, props, "daveml");
+  props.finalize();
+  std::ifstream in(reference_dir() / "nasa" / csv);
+  ASSERT_TRUE(in) << csv;
+  std::string line;
+  std::getline(in, line);
+  const auto header = split_csv(line);
+  std::size_t rows = 0, compared = 0;
+  RngStream rng;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const auto f = split_csv(line);
+    ASSERT_EQ(f.size(), header.size()) << csv << ": " << line;
+    std::vector<double> v = props.initial_values();
+    for (std::size_t c = 1; c < f.size(); ++c) {
+      auto [kind, name] = column_kind(header[c]);
+      if (kind != "in") continue;
+      const DmlVariable* var = m.find(name);
+      ASSERT_NE(var, nullptr) << name;
+      v[var->slot] = std::stod(f[c]);
+    }
+    for (const auto& fn : m.program) v[fn.output] = fn.expr.eval(v.data(), rng);
+    for (std::size_t c = 1; c + 1 < f.size(); ++c) {
+      auto [kind, name] = column_kind(header[c]);
+      if (kind != "out") continue;
+      const DmlVariable* var = m.find(name);
+      ASSERT_NE(var, nullptr) << name;
+      const double want = std::stod(f[c]), tol = std::stod(f[c + 1]);  // next column: tol:
+      EXPECT_NEAR(v[var->slot], want, tol) << csv << " shot \"" << f[0] << "\": " << name
+                                           << " (tolerance from the file)";
+      ++compared;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, want_rows) << csv;
+  EXPECT_EQ(rows, m.shots.size()) << dml << " checkData and " << csv << " disagree";
+  EXPECT_EQ(compared, rows * 6 + (dml == "F16_aero.dml" ? rows * 3 : 0));
+}
+
+TEST(NescF16, AeroCheckCases) { check_table("F16_aero.dml", "F16_aero_checkcases.csv", 16); }
+TEST(NescF16, PropCheckCases) { check_table("F16_prop.dml", "F16_prop_checkcases.csv", 9); }
+
+TEST(NescF16, CheckModelCommand) {
+  for (const char* f : {"F16_aero.dml", "F16_prop.dml"}) {
+    const auto r = run_command(sortie_exe().string() + " check-model '" + (f16_dir() / f).string() + "'",
+                               fs::temp_directory_path());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const std::string want = std::string(f) == "F16_aero.dml" ? "16 of 16 check cases pass"
+                                                               : "9 of 9 check cases pass";
+    EXPECT_NE(r.output.find(want), std::string::npos) << r.output;
+  }
+}
+
+// A JSBSim root in a temp dir: scripts/ linked, aircraft/f16 a real folder holding links to the
+// deck and to NASA's DAVE-ML files (which stay in ../shared/reference), so trim files can be
+// written next to them.
+fs::path make_f16_root() {
+  const fs::path deck = source_dir() / "tests/acceptance/nasa";
+  const fs::path root = make_temp_dir("nasa-f16");
+  fs::create_directory_symlink(deck / "scripts", root / "scripts");
+  fs::create_directories(root / "aircraft/f16");
+  for (const auto& e : fs::directory_iterator(deck / "aircraft/f16"))
+    fs::create_symlink(e.path(), root / "aircraft/f16" / e.path().filename());
+  for (const auto& e : fs::directory_iterator(f16_dir()))
+    fs::create_symlink(e.path(), root / "aircraft/f16" / e.path().filename());
+  return root;
+}
+
+// Atmos_11's initial state with our pitch and IC altitude (reset_Atmos_11.xml's layout).
+void write_reset(const fs::path& root, double theta_deg, double alt_ic_ft) {
+  std::ofstream o(root / "aircraft/f16/reset_trim.xml");
+  o.precision(17);
+  o << "<?xml version=\"1.0\"?>\n<initialize name=\"trim\" version=\"2.0\">\n"
+    << "  <position frame=\"ECEF\"> <latitude unit=\"DEG\" type=\"geodetic\"> 36.01916667 </latitude>\n"
+    << "    <longitude unit=\"DEG\"> -75.67444444 </longitude>\n"
+    << "    <altitudeMSL unit=\"FT\"> " << alt_ic_ft << " </altitudeMSL> </position>\n"
+    << "  <orientation unit=\"DEG\" frame=\"LOCAL\"> <roll> 0 </roll> <pitch> " << theta_deg
+    << " </pitch> <yaw> 45 </yaw> </orientation>\n"
+    << "  <velocity unit=\"FT/SEC\" frame=\"LOCAL\"> <x> 400 </x> <y> 400 </y> <z> 0 </z> </velocity>\n"
+    << "  <attitude_rate unit=\"DEG/SEC\" frame=\"BODY\"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </attitude_rate>\n"
+    << "</initialize>\n";
+}
+
+struct Point {
+  double theta_deg, el_deg, pla_pct;
+};
+struct Eval {
+  double r[3];  // mean d(v_down)/dt, d(vt)/dt [ft/s^2] and dq/dt [rad/s^2] over the first second
+  double fz_aero, h_ft;  // at t = 0
+};
+
+// Level, unaccelerated flight over the curved rotating Earth: the body accelerations are not
+// zero (the path curves with the Earth), so the residuals are the changes of vertical speed,
+// airspeed and pitch rate over 1 s of flight.
+Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft) {
+  write_reset(root, x.theta_deg, alt_ic_ft);
+  RunOptions o;
+  o.root = root;
+  o.aircraft = "f16";
+  o.initfile = "reset_trim";
+  o.outputs = false;
+  o.end_time = 10.0;
+  o.dt = 0.005;
+  o.properties = {{"fcs/f16/elevator-deg", x.el_deg}, {"fcs/f16/throttle-pct", x.pla_pct}};
+  Simulation sim = Simulation::load(o);
+  sim.run_ic();
+  const auto& p = sim.model().props;
+  auto get = [&](const char* n) { return sim.state().v[*p.find(n)]; };
+  const char* names[3] = {"velocities/v-down-fps", "velocities/vt-fps", "velocities/q-rad_sec"};
+  double start[3];
+  for (int i = 0; i < 3; ++i) start[i] = get(names[i]);
+  Eval e{{}, get("forces/fbz-aero-lbs"), get("position/h-sl-ft")};
+  for (int k = 0; k < 200; ++k) sim.step();
+  for (int i = 0; i < 3; ++i) e.r[i] = get(names[i]) - start[i];
+  return e;
+}
+
+// Newton on (theta, elevator, throttle) for zero body accelerations, finite-difference Jacobian.
+// Stand-in until the trim module (branch trim) lands; then this becomes a TrimSpec.
+Point trim(const fs::path& root, double alt_ic_ft) {
+  Point x{2.65, -3.24, 13.9};
+  const double step[3] = {1e-4, 1e-4, 1e-3};
+  for (int it = 0; it < 8; ++it) {
+    const Eval e0 = evaluate_at(root, x, alt_ic_ft);
+    if (std::fabs(e0.r[0]) < 1e-7 && std::fabs(e0.r[1]) < 1e-7 && std::fabs(e0.r[2]) < 1e-10) break;
+    double J[3][3];
+    for (int k = 0; k < 3; ++k) {
+      Point xk = x;
+      (k == 0 ? xk.theta_deg : k == 1 ? xk.el_deg : xk.pla_pct) += step[k];
+      const Eval ek = evaluate_at(root, xk, alt_ic_ft);
+      for (int i = 0; i < 3; ++i) J[i][k] = (ek.r[i] - e0.r[i]) / step[k];
+    }
+    // Cramer's rule for J dx = -r.
+    auto det3 = [](double a[3][3]) {
+      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+             a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    const double d = det3(J);
+    double dx[3];
+    for (int k = 0; k < 3; ++k) {
+      double a[3][3];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) a[i][j] = j == k ? -e0.r[i] : J[i][j];
+      dx[k] = det3(a) / d;
+    }
+    x.theta_deg += dx[0];
+    x.el_deg += dx[1];
+    x.pla_pct += dx[2];
+  }
+  return x;
+}
+
+// North and east displacement [ft] from the first record, from geodetic latitude/longitude on
+// WGS-84 (meridian and prime-vertical radii at the start).
+Table track(const Table& t, const std::string& time_col) {
+  const double a = 20925646.32546, e2 = 6.69437999014e-3;
+  const auto& lat = t.column("latitude_deg");
+  const auto& lon = t.column("longitude_deg");
+  const double phi = lat[0] * std::numbers::pi / 180.0, s2 = std::sin(phi) * std::sin(phi);
+  const double rm = a * (1 - e2) / std::pow(1 - e2 * s2, 1.5), rn = a / std::sqrt(1 - e2 * s2);
+  Table out;
+  out.source = t.source + " (track)";
+  out.names = {time_col, "north_ft", "east_ft", "altitudeMsl_ft"};
+  out.columns = {t.column(time_col), {}, {}, t.column("altitudeMsl_ft")};
+  for (std::size_t i = 0; i < lat.size(); ++i) {
+    out.columns[1].push_back((lat[i] - lat[0]) * std::numbers::pi / 180.0 * rm);
+    out.columns[2].push_back((lon[i] - lon[0]) * std::numbers::pi / 180.0 * rn * std::cos(phi));
+  }
+  return out;
+}
+
+TEST(NescF16, Atmos11TrimAndOpenLoop) {
+  const fs::path root = make_f16_root();
+  // NESC altitude is height above the ellipsoid; correct the IC's altitudeMSL once so that
+  // position/h-sl-ft starts at exactly 10,013 ft.
+  const double h0 = evaluate_at(root, {2.6389, -3.24, 13.9}, 10013.0).h_ft;
+  const double alt_ic = 10013.0 + (10013.0 - h0);
+  const Point x = trim(root, alt_ic);
+  const Eval e = evaluate_at(root, x, alt_ic);
+  EXPECT_NEAR(e.h_ft, 10013.0, 1e-3);
+  // Issue tolerances: theta 2.6389 deg within 0.002 deg, aero Fz -20401.3 lbf within 1 lbf.
+  EXPECT_NEAR(x.theta_deg, 2.6389, 0.002) << "trimmed elevator " << x.el_deg << " deg, PLA " << x.pla_pct;
+  EXPECT_NEAR(e.fz_aero, -20401.3, 1.0);
+  for (double r : e.r) EXPECT_LT(std::fabs(r), 1e-5) << "trim did not converge";
+  std::ostringstream cmd;
+  cmd.precision(17);
+  cmd << sortie_exe().string() << " run --script=scripts/Atmos_11.xml --root='" << root.string()
+      << "' --initfile=reset_trim --property=fcs/f16/elevator-deg=" << x.el_deg
+      << " --property=fcs/f16/throttle-pct=" << x.pla_pct;
+  const auto r = run_command(cmd.str(), root);
+  ASSERT_EQ(r.exit_code, 0) << cmd.str() << "\n" << r.output;
+  const Table out = read_csv(root / "Atmos_11.csv");
+  ASSERT_EQ(out.rows(), 1801u);
+  const Table ours = track(out, "Time");
+  const fs::path atmos = reference_dir() / "nasa/atmos/Atmos_11_TrimCheckSubsonicF16";
+  for (const char* sim : {"04", "05"}) {
+    const Table ref = track(read_csv(atmos / ("Atmos_11_sim_" + std::string(sim) + ".csv")), "time");
+    // Issue tolerances: altitude within 2 ft, position within 10 ft of SIM 04/05 over 180 s.
+    for (auto [col, tol] : {std::pair{"altitudeMsl_ft", 2.0}, {"north_ft", 10.0}, {"east_ft", 10.0}}) {
+      CompareOptions opt;
+      const Deviation d = compare_by_time(ours, col, ref, col, opt);
+      EXPECT_GT(d.compared, 1700u) << sim << " " << col;
+      EXPECT_LE(d.max_abs, tol) << "SIM " << sim << " " << col << ": at t = " << d.time << " ours "
+                                << d.actual << ", reference " << d.expected;
+    }
+  }
+  if (!HasFailure()) fs::remove_all(root);
+}
+
+}  // namespace
+}  // namespace sortie::test
