@@ -1,10 +1,13 @@
 // The NESC F-16 from NASA's DAVE-ML package (../shared/reference/nasa/models/F16_package):
 // every checkData shot of F16_aero.dml and F16_prop.dml (as tabulated in
 // nasa/F16_*_checkcases.csv) within the file's own tolerance, `sortie check-model` on both, and
-// check case Atmos_11 (trim at 10,013 ft, then 180 s open loop) on tests/acceptance/nasa's f16 deck.
+// check case Atmos_11 (trim at 10,013 ft, then 180 s open loop) on tests/acceptance/nasa's f16
+// deck.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -26,9 +29,12 @@ std::vector<std::string> split_csv(const std::string& line) {
   std::vector<std::string> out(1);
   bool quoted = false;
   for (char c : line) {
-    if (c == '"') quoted = !quoted;
-    else if (c == ',' && !quoted) out.emplace_back();
-    else if (c != '\r') out.back().push_back(c);
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      out.emplace_back();
+    else if (c != '\r')
+      out.back().push_back(c);
   }
   return out;
 }
@@ -73,8 +79,8 @@ void check_table(const std::string& dml, const std::string& csv, std::size_t wan
       const DmlVariable* var = m.find(name);
       ASSERT_NE(var, nullptr) << name;
       const double want = std::stod(f[c]), tol = std::stod(f[c + 1]);  // next column: tol:
-      EXPECT_NEAR(v[var->slot], want, tol) << csv << " shot \"" << f[0] << "\": " << name
-                                           << " (tolerance from the file)";
+      EXPECT_NEAR(v[var->slot], want, tol)
+          << csv << " shot \"" << f[0] << "\": " << name << " (tolerance from the file)";
       ++compared;
     }
     ++rows;
@@ -89,11 +95,12 @@ TEST(NescF16, PropCheckCases) { check_table("F16_prop.dml", "F16_prop_checkcases
 
 TEST(NescF16, CheckModelCommand) {
   for (const char* f : {"F16_aero.dml", "F16_prop.dml"}) {
-    const auto r = run_command(sortie_exe().string() + " check-model '" + (f16_dir() / f).string() + "'",
-                               fs::temp_directory_path());
+    const auto r =
+        run_command(sortie_exe().string() + " check-model '" + (f16_dir() / f).string() + "'",
+                    fs::temp_directory_path());
     EXPECT_EQ(r.exit_code, 0) << r.output;
-    const std::string want = std::string(f) == "F16_aero.dml" ? "16 of 16 check cases pass"
-                                                               : "9 of 9 check cases pass";
+    const std::string want =
+        std::string(f) == "F16_aero.dml" ? "16 of 16 check cases pass" : "9 of 9 check cases pass";
     EXPECT_NE(r.output.find(want), std::string::npos) << r.output;
   }
 }
@@ -113,68 +120,98 @@ fs::path make_f16_root() {
   return root;
 }
 
-// Atmos_11's initial state with our pitch and IC altitude (reset_Atmos_11.xml's layout).
-void write_reset(const fs::path& root, double theta_deg, double alt_ic_ft) {
+// Atmos_11's initial state (reset_Atmos_11.xml's layout) with the given attitude and local
+// velocity, both in the simulator's local frame.
+void write_reset(const fs::path& root, const Eigen::Vector3d& euler_deg,
+                 const Eigen::Vector3d& v_fps, double alt_ic_ft) {
   std::ofstream o(root / "aircraft/f16/reset_trim.xml");
   o.precision(17);
   o << "<?xml version=\"1.0\"?>\n<initialize name=\"trim\" version=\"2.0\">\n"
-    << "  <position frame=\"ECEF\"> <latitude unit=\"DEG\" type=\"geodetic\"> 36.01916667 </latitude>\n"
+    << "  <position frame=\"ECEF\"> <latitude unit=\"DEG\" type=\"geodetic\"> 36.01916667 "
+       "</latitude>\n"
     << "    <longitude unit=\"DEG\"> -75.67444444 </longitude>\n"
     << "    <altitudeMSL unit=\"FT\"> " << alt_ic_ft << " </altitudeMSL> </position>\n"
-    << "  <orientation unit=\"DEG\" frame=\"LOCAL\"> <roll> 0 </roll> <pitch> " << theta_deg
-    << " </pitch> <yaw> 45 </yaw> </orientation>\n"
-    << "  <velocity unit=\"FT/SEC\" frame=\"LOCAL\"> <x> 400 </x> <y> 400 </y> <z> 0 </z> </velocity>\n"
-    << "  <attitude_rate unit=\"DEG/SEC\" frame=\"BODY\"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </attitude_rate>\n"
+    << "  <orientation unit=\"DEG\" frame=\"LOCAL\"> <roll> " << euler_deg[0] << " </roll> <pitch> "
+    << euler_deg[1] << " </pitch> <yaw> " << euler_deg[2] << " </yaw> </orientation>\n"
+    << "  <velocity unit=\"FT/SEC\" frame=\"LOCAL\"> <x> " << v_fps[0] << " </x> <y> " << v_fps[1]
+    << " </y> <z> " << v_fps[2] << " </z> </velocity>\n"
+    << "  <attitude_rate unit=\"DEG/SEC\" frame=\"BODY\"> <x> 0 </x> <y> 0 </y> <z> 0 </z> "
+       "</attitude_rate>\n"
     << "</initialize>\n";
+}
+
+// NESC states the case in the geodetic local frame (V_NED = (400, 400, 0), heading 45, pitch
+// theta); our local frame, like JSBSim's, is geocentric, tilted by delta = geodetic - geocentric
+// latitude (0.19 deg here) about east. Convert the attitude and the velocity.
+void write_reset_geodetic(const fs::path& root, double theta_deg, double delta_rad,
+                          double alt_ic_ft) {
+  const double d2r = std::numbers::pi / 180.0, c = std::cos(delta_rad), s = std::sin(delta_rad);
+  Eigen::Matrix3d gc_to_gd;  // components: v_gd = gc_to_gd * v_gc
+  gc_to_gd << c, 0, s, 0, 1, 0, -s, 0, c;
+  const double th = theta_deg * d2r, ps = 45.0 * d2r;
+  Eigen::Matrix3d gd_to_b;  // 3-2-1 with roll 0
+  gd_to_b << std::cos(th) * std::cos(ps), std::cos(th) * std::sin(ps), -std::sin(th),  //
+      -std::sin(ps), std::cos(ps), 0.0,                                                //
+      std::sin(th) * std::cos(ps), std::sin(th) * std::sin(ps), std::cos(th);
+  const Eigen::Matrix3d T = gd_to_b * gc_to_gd;
+  const Eigen::Vector3d euler(std::atan2(T(1, 2), T(2, 2)) / d2r, -std::asin(T(0, 2)) / d2r,
+                              std::atan2(T(0, 1), T(0, 0)) / d2r);
+  write_reset(root, euler, gc_to_gd.transpose() * Eigen::Vector3d(400.0, 400.0, 0.0), alt_ic_ft);
 }
 
 struct Point {
   double theta_deg, el_deg, pla_pct;
 };
 struct Eval {
-  double r[3];  // mean d(v_down)/dt, d(vt)/dt [ft/s^2] and dq/dt [rad/s^2] over the first second
-  double fz_aero, h_ft;  // at t = 0
+  double r[3];                      // d2h/dt2, dV/dt [ft/s^2], dq/dt [rad/s^2] (geodetic h)
+  double fz_aero, h_ft, delta_rad;  // at t = 0; delta: geodetic - geocentric latitude
 };
 
 // Level, unaccelerated flight over the curved rotating Earth: the body accelerations are not
-// zero (the path curves with the Earth), so the residuals are the changes of vertical speed,
-// airspeed and pitch rate over 1 s of flight.
-Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft) {
-  write_reset(root, x.theta_deg, alt_ic_ft);
+// zero (the path curves with the Earth), so the residuals are the changes of altitude, airspeed
+// and pitch rate: vertical
+// acceleration d2h/dt2, dV/dt and dq/dt over the first 0.02 s.
+Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft, double delta_rad) {
+  write_reset_geodetic(root, x.theta_deg, delta_rad, alt_ic_ft);
   RunOptions o;
   o.root = root;
   o.aircraft = "f16";
   o.initfile = "reset_trim";
   o.outputs = false;
   o.end_time = 10.0;
-  o.dt = 0.005;
+  o.dt = 0.001;
   o.properties = {{"fcs/f16/elevator-deg", x.el_deg}, {"fcs/f16/throttle-pct", x.pla_pct}};
   Simulation sim = Simulation::load(o);
   sim.run_ic();
   const auto& p = sim.model().props;
   auto get = [&](const char* n) { return sim.state().v[*p.find(n)]; };
-  const char* names[3] = {"velocities/v-down-fps", "velocities/vt-fps", "velocities/q-rad_sec"};
+  const char* names[3] = {"position/h-sl-ft", "velocities/vt-fps", "velocities/q-rad_sec"};
   double start[3];
   for (int i = 0; i < 3; ++i) start[i] = get(names[i]);
-  Eval e{{}, get("forces/fbz-aero-lbs"), get("position/h-sl-ft")};
-  for (int k = 0; k < 200; ++k) sim.step();
-  for (int i = 0; i < 3; ++i) e.r[i] = get(names[i]) - start[i];
+  Eval e{{},
+         get("forces/fbz-aero-lbs"),
+         get("position/h-sl-ft"),
+         (get("position/lat-geod-deg") - get("position/lat-gc-deg")) * std::numbers::pi / 180.0};
+  const double T = 0.02;  // 20 steps: the accelerations at t = 0, before any mode responds
+  for (int k = 0; k < 20; ++k) sim.step();
+  e.r[0] = 2.0 * (get(names[0]) - start[0]) / (T * T);
+  for (int i = 1; i < 3; ++i) e.r[i] = (get(names[i]) - start[i]) / T;
   return e;
 }
 
 // Newton on (theta, elevator, throttle) for zero body accelerations, finite-difference Jacobian.
 // Stand-in until the trim module (branch trim) lands; then this becomes a TrimSpec.
-Point trim(const fs::path& root, double alt_ic_ft) {
+Point trim(const fs::path& root, double alt_ic_ft, double delta) {
   Point x{2.65, -3.24, 13.9};
   const double step[3] = {1e-4, 1e-4, 1e-3};
   for (int it = 0; it < 8; ++it) {
-    const Eval e0 = evaluate_at(root, x, alt_ic_ft);
-    if (std::fabs(e0.r[0]) < 1e-7 && std::fabs(e0.r[1]) < 1e-7 && std::fabs(e0.r[2]) < 1e-10) break;
+    const Eval e0 = evaluate_at(root, x, alt_ic_ft, delta);
+    if (std::fabs(e0.r[0]) < 1e-6 && std::fabs(e0.r[1]) < 1e-6 && std::fabs(e0.r[2]) < 1e-8) break;
     double J[3][3];
     for (int k = 0; k < 3; ++k) {
       Point xk = x;
       (k == 0 ? xk.theta_deg : k == 1 ? xk.el_deg : xk.pla_pct) += step[k];
-      const Eval ek = evaluate_at(root, xk, alt_ic_ft);
+      const Eval ek = evaluate_at(root, xk, alt_ic_ft, delta);
       for (int i = 0; i < 3; ++i) J[i][k] = (ek.r[i] - e0.r[i]) / step[k];
     }
     // Cramer's rule for J dx = -r.
@@ -221,13 +258,16 @@ TEST(NescF16, Atmos11TrimAndOpenLoop) {
   const fs::path root = make_f16_root();
   // NESC altitude is height above the ellipsoid; correct the IC's altitudeMSL once so that
   // position/h-sl-ft starts at exactly 10,013 ft.
-  const double h0 = evaluate_at(root, {2.6389, -3.24, 13.9}, 10013.0).h_ft;
-  const double alt_ic = 10013.0 + (10013.0 - h0);
-  const Point x = trim(root, alt_ic);
-  const Eval e = evaluate_at(root, x, alt_ic);
+  const Eval first = evaluate_at(root, {2.6389, -3.24, 13.9}, 10013.0, 0.0);
+  const double alt_ic = 10013.0 + (10013.0 - first.h_ft);
+  const Point x = trim(root, alt_ic, first.delta_rad);
+  const Eval e = evaluate_at(root, x, alt_ic, first.delta_rad);
   EXPECT_NEAR(e.h_ft, 10013.0, 1e-3);
+  std::printf("Atmos_11 trim: theta %.5f deg, elevator %.4f deg, PLA %.4f %%, aero Fz %.2f lbf\n",
+              x.theta_deg, x.el_deg, x.pla_pct, e.fz_aero);
   // Issue tolerances: theta 2.6389 deg within 0.002 deg, aero Fz -20401.3 lbf within 1 lbf.
-  EXPECT_NEAR(x.theta_deg, 2.6389, 0.002) << "trimmed elevator " << x.el_deg << " deg, PLA " << x.pla_pct;
+  EXPECT_NEAR(x.theta_deg, 2.6389, 0.002)
+      << "trimmed elevator " << x.el_deg << " deg, PLA " << x.pla_pct;
   EXPECT_NEAR(e.fz_aero, -20401.3, 1.0);
   for (double r : e.r) EXPECT_LT(std::fabs(r), 1e-5) << "trim did not converge";
   std::ostringstream cmd;
@@ -242,12 +282,16 @@ TEST(NescF16, Atmos11TrimAndOpenLoop) {
   const Table ours = track(out, "Time");
   const fs::path atmos = reference_dir() / "nasa/atmos/Atmos_11_TrimCheckSubsonicF16";
   for (const char* sim : {"04", "05"}) {
-    const Table ref = track(read_csv(atmos / ("Atmos_11_sim_" + std::string(sim) + ".csv")), "time");
+    const Table ref =
+        track(read_csv(atmos / ("Atmos_11_sim_" + std::string(sim) + ".csv")), "time");
     // Issue tolerances: altitude within 2 ft, position within 10 ft of SIM 04/05 over 180 s.
-    for (auto [col, tol] : {std::pair{"altitudeMsl_ft", 2.0}, {"north_ft", 10.0}, {"east_ft", 10.0}}) {
+    for (auto [col, tol] :
+         {std::pair{"altitudeMsl_ft", 2.0}, {"north_ft", 10.0}, {"east_ft", 10.0}}) {
       CompareOptions opt;
       const Deviation d = compare_by_time(ours, col, ref, col, opt);
       EXPECT_GT(d.compared, 1700u) << sim << " " << col;
+      std::printf("Atmos_11 vs SIM %s: max |%s error| %.3f ft (tolerance %.0f)\n", sim, col,
+                  d.max_abs, tol);
       EXPECT_LE(d.max_abs, tol) << "SIM " << sim << " " << col << ": at t = " << d.time << " ours "
                                 << d.actual << ", reference " << d.expected;
     }
