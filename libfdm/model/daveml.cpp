@@ -60,6 +60,9 @@ DmlVariable read_variable(const Element& el, PropertyRegistry& props, const std:
   v.name = el.attr_or("name", v.id);
   v.units = el.attr_or("units", "");
   v.initial = el.attr_number_or("initialValue", 0.0);
+  v.min = el.attr_number_or("minValue", v.min);
+  v.max = el.attr_number_or("maxValue", v.max);
+  if (v.min > v.max) el.fail("minValue is larger than maxValue");
   v.loc = el.loc;
   for (const auto& c : el.children) {
     const std::string n = local(c.name);
@@ -177,7 +180,7 @@ DmlModel compile_daveml(const Element& root, PropertyRegistry& props, const std:
         if (!math) calc->fail("<calculation> needs a <math> element");
         define_once(m, vi, c);
         Definition d{vi, {}, {}, c.loc};
-        d.expr = dml::compile_mathml(*math, table, d.deps);
+        d.expr = dml::compile_mathml(*math, table, d.deps, m.vars[vi].min, m.vars[vi].max);
         defs.push_back(std::move(d));
       }
       ++vi;
@@ -186,7 +189,9 @@ DmlModel compile_daveml(const Element& root, PropertyRegistry& props, const std:
       define_once(m, tf.output, c);
       std::vector<PropId> keys;
       for (std::size_t in : tf.inputs) keys.push_back(m.vars[in].slot);
-      defs.push_back({tf.output, dml::table_expr(std::move(tf.table), keys), tf.inputs, c.loc});
+      const DmlVariable& out = m.vars[tf.output];
+      defs.push_back({tf.output, dml::table_expr(std::move(tf.table), keys, out.min, out.max),
+                      tf.inputs, c.loc});
     } else if (n == "checkData") {
       continue;  // after the program exists
     } else if (std::none_of(std::begin(kIgnoredTop), std::end(kIgnoredTop),

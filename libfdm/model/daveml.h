@@ -15,6 +15,7 @@
 //
 // Any error (unknown element, table size not matching its breakpoints, reference to an
 // undefined variable, cyclic definitions) throws LoadError with the file and line.
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -34,7 +35,10 @@ struct DmlVariable {
   bool is_output = false;
   bool computed = false;  // has a calculation or is the dependent variable of a function
   double initial = 0.0;
+  // minValue= / maxValue=: the variable is held within them (computed values and inputs alike).
+  double min = -HUGE_VAL, max = HUGE_VAL;
   SourceLoc loc;
+  bool limited() const { return min > -HUGE_VAL || max < HUGE_VAL; }
 };
 
 struct DmlSignal {
@@ -72,8 +76,9 @@ DmlModel load_daveml(const std::filesystem::path& file, PropertyRegistry& props,
 // Identical strings always convert with factor 1.
 std::optional<double> daveml_unit_factor(std::string_view from, std::string_view to);
 
-// An expression reading `id` times `factor` (used to bind variables to aircraft properties).
-Expr scaled_property(PropId id, double factor);
+// An expression reading `id` times `factor`, held within [lo, hi] (used to bind variables to
+// aircraft properties).
+Expr scaled_property(PropId id, double factor, double lo = -HUGE_VAL, double hi = HUGE_VAL);
 
 // Run every static shot: start from the initial values, set the inputs, evaluate the program,
 // compare each output with its tolerance (1e-6 * max(1, |expected|) when the file gives none).

@@ -1,4 +1,5 @@
 // DAVE-ML <checkData>: static shots read at load time and run as a self-check.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -90,7 +91,10 @@ DmlCheckResult run_check_data(const DmlModel& m, const PropertyRegistry& props) 
   char buf[512];
   for (const auto& shot : m.shots) {
     std::vector<double> v = initial;
-    for (const auto& s : shot.inputs) v[static_cast<std::size_t>(m.vars[s.var].slot)] = s.value;
+    for (const auto& s : shot.inputs) {
+      const DmlVariable& var = m.vars[s.var];
+      v[static_cast<std::size_t>(var.slot)] = std::clamp(s.value, var.min, var.max);
+    }
     for (const auto& f : m.program)
       v[static_cast<std::size_t>(f.output)] = f.expr.eval(v.data(), rng);
     std::vector<std::string> bad;

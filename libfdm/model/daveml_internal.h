@@ -21,8 +21,10 @@ struct VarTable {
   std::size_t require(const std::string& id, const Element& where) const;
 };
 
-// Compile the expression inside <math>; appends the variables it reads to `deps`.
-Expr compile_mathml(const Element& math, const VarTable& vars, std::vector<std::size_t>& deps);
+// Compile the expression inside <math>, held within [lo, hi]; appends the variables it reads
+// to `deps`.
+Expr compile_mathml(const Element& math, const VarTable& vars, std::vector<std::size_t>& deps,
+                    double lo = -HUGE_VAL, double hi = HUGE_VAL);
 
 // The table of a <function> element and the independent variables (in axis order) it reads.
 struct TableFunction {
@@ -36,7 +38,10 @@ struct TableDefs {
 TableFunction compile_table_function(const Element& fn, const VarTable& vars,
                                      const TableDefs& defs);
 // Expression looking the table up with the input variables' slots as keys.
-Expr table_expr(DmlTable table, const std::vector<PropId>& keys);
+Expr table_expr(DmlTable table, const std::vector<PropId>& keys, double lo = -HUGE_VAL,
+                double hi = HUGE_VAL);
+
+Expr scaled(PropId id, double factor, double lo, double hi);
 
 // Numbers separated by commas and/or white space.
 std::vector<double> number_list(const Element& el);

@@ -49,6 +49,23 @@ class MathBuilder {
       : vars_(vars), deps_(deps), p_(std::make_shared<ExprProgram>()) {}
 
   void expr(const Element& el);
+  // Emit max(min(<body>, hi), lo), dropping the sides that are infinite.
+  template <class Body>
+  void limited(double lo, double hi, Body body) {
+    std::uint32_t a = 0, b = 0;
+    if (lo > -HUGE_VAL) a = open(Op::kMax);
+    if (hi < HUGE_VAL) b = open(Op::kMin);
+    body();
+    if (hi < HUGE_VAL) {
+      constant(hi);
+      close(b, 2);
+    }
+    if (lo > -HUGE_VAL) {
+      constant(lo);
+      close(a, 2);
+    }
+  }
+  std::shared_ptr<ExprProgram>& program() { return p_; }
   Expr finish() { return Expr(std::shared_ptr<const ExprProgram>(std::move(p_))); }
 
  private:
@@ -247,36 +264,54 @@ void MathBuilder::pieces(const std::vector<const Element*>& ps, std::size_t k,
 
 }  // namespace
 
-Expr compile_mathml(const Element& math, const VarTable& vars, std::vector<std::size_t>& deps) {
+Expr compile_mathml(const Element& math, const VarTable& vars, std::vector<std::size_t>& deps,
+                    double lo, double hi) {
   auto kids = element_children(math);
   if (kids.size() != 1)
     math.fail("<" + math.name + "> needs exactly one expression, found " +
               std::to_string(kids.size()));
   MathBuilder b(vars, deps);
-  b.expr(*kids[0]);
+  b.limited(lo, hi, [&] { b.expr(*kids[0]); });
   return b.finish();
 }
 
-Expr table_expr(DmlTable table, const std::vector<PropId>& keys) {
-  auto p = std::make_shared<ExprProgram>();
-  const auto n = static_cast<std::uint32_t>(keys.size());
-  p->nodes.push_back(Expr::Node{Op::kDavemlTable, n, n + 1, 0, 0.0, 0.0});
-  for (PropId k : keys) p->nodes.push_back(Expr::Node{Op::kProp, 0, 1, k, 0.0, 0.0});
+Expr table_expr(DmlTable table, const std::vector<PropId>& keys, double lo, double hi) {
+  const std::vector<DmlVariable> none;
+  const VarTable vt{none, {}};
+  std::vector<std::size_t> deps;
+  MathBuilder b(vt, deps);
+  auto& p = b.program();
+  b.limited(lo, hi, [&] {
+    const auto n = static_cast<std::uint32_t>(keys.size());
+    p->nodes.push_back(Expr::Node{Op::kDavemlTable, n, n + 1, 0, 0.0, 0.0});
+    for (PropId k : keys) p->nodes.push_back(Expr::Node{Op::kProp, 0, 1, k, 0.0, 0.0});
+  });
   p->dml_tables.push_back(std::move(table));
-  return Expr(std::shared_ptr<const ExprProgram>(std::move(p)));
+  return b.finish();
+}
+
+Expr scaled(PropId id, double factor, double lo, double hi) {
+  const std::vector<DmlVariable> none;
+  const VarTable vt{none, {}};
+  std::vector<std::size_t> deps;
+  MathBuilder b(vt, deps);
+  auto& p = b.program();
+  b.limited(lo, hi, [&] {
+    if (factor != 1.0) {
+      p->nodes.push_back(Expr::Node{Op::kProduct, 2, 3, -1, 0.0, 0.0});
+      p->nodes.push_back(Expr::Node{Op::kConst, 0, 1, -1, factor, 0.0});
+    }
+    p->nodes.push_back(Expr::Node{Op::kProp, 0, 1, id, 0.0, 0.0});
+  });
+  return b.finish();
 }
 
 }  // namespace sortie::dml
 
 namespace sortie {
 
-Expr scaled_property(PropId id, double factor) {
-  if (factor == 1.0) return Expr::property(id);
-  auto p = std::make_shared<ExprProgram>();
-  p->nodes.push_back(Expr::Node{Op::kProduct, 2, 3, -1, 0.0, 0.0});
-  p->nodes.push_back(Expr::Node{Op::kConst, 0, 1, -1, factor, 0.0});
-  p->nodes.push_back(Expr::Node{Op::kProp, 0, 1, id, 0.0, 0.0});
-  return Expr(std::shared_ptr<const ExprProgram>(std::move(p)));
+Expr scaled_property(PropId id, double factor, double lo, double hi) {
+  return dml::scaled(id, factor, lo, hi);
 }
 
 }  // namespace sortie

@@ -1,5 +1,6 @@
 #include "libfdm/sim/daveml_hook.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "libfdm/parse/units.h"
@@ -63,13 +64,14 @@ void append_daveml(const Element& el, const fs::path& aircraft_dir, PropertyRegi
       if (v.computed)
         c.fail("\"" + v.id + "\" is computed by the DAVE-ML model and cannot be an input");
       if (c.has_attr("value")) {
-        props.set_initial(v.slot, c.attr_number("value"));
+        props.set_initial(v.slot, std::clamp(c.attr_number("value"), v.min, v.max));
         continue;
       }
       const std::string prop = c.attr_or("property", "");
       if (prop.empty()) c.fail("<input> needs property= or value=");
       f.output = v.slot;
-      f.expr = scaled_property(props.reference(prop, c.loc), mapping_factor(c, v, false));
+      f.expr =
+          scaled_property(props.reference(prop, c.loc), mapping_factor(c, v, false), v.min, v.max);
       out.push_back(std::move(f));
     } else {
       const std::string prop = c.attr_or("property", "");
@@ -113,7 +115,7 @@ void expand_one(const Element& el, const fs::path& aircraft_dir, const Eigen::Ve
     }
     if (!c.has_attr("value"))
       c.fail("in <mass_balance> a DAVE-ML <input> needs value= (it is evaluated once)");
-    props.set_initial(v.slot, c.attr_number("value"));
+    props.set_initial(v.slot, std::clamp(c.attr_number("value"), v.min, v.max));
   }
   std::vector<double> v = props.initial_values();
   RngStream rng;

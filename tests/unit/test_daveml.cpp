@@ -131,6 +131,15 @@ TEST(Daveml, DefinitionsRunInDependencyOrder) {
   EXPECT_DOUBLE_EQ(c->eval("b"), 10.0);
 }
 
+TEST(Daveml, MinMaxValueLimitAVariable) {
+  auto c = compile(var("x", "<isInput/>") +
+                   "<variableDef varID=\"y\" minValue=\"-1\" maxValue=\"2\"><calculation><math>"
+                   "<apply><times/><ci>x</ci><cn>10</cn></apply></math></calculation></variableDef>\n");
+  EXPECT_DOUBLE_EQ(c->eval("y", {{"x", 0.1}}), 1.0);
+  EXPECT_DOUBLE_EQ(c->eval("y", {{"x", 1.0}}), 2.0);
+  EXPECT_DOUBLE_EQ(c->eval("y", {{"x", -1.0}}), -1.0);
+}
+
 TEST(Daveml, CheckDataPassesAndFails) {
   const std::string model =
       var("x", "<isInput/>") + calc("y", "<apply><times/><ci>x</ci><cn>3</cn></apply>");
