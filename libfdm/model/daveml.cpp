@@ -239,6 +239,7 @@ constexpr UnitAlias kUnitAliases[] = {
     {"m_s", "M/SEC"},
     {"kt", "KTS"},
     {"kts", "KTS"},
+    {"nmi_h", "KTS"},
     {"KEAS", "KTS"},
     {"KTAS", "KTS"},
     {"KCAS", "KTS"},

@@ -159,8 +159,10 @@ void write_reset_geodetic(const fs::path& root, double theta_deg, double delta_r
   write_reset(root, euler, gc_to_gd.transpose() * Eigen::Vector3d(400.0, 400.0, 0.0), alt_ic_ft);
 }
 
+// Trim variables: pitch, and the control law's trimmed stick and throttle (F16_control.dml
+// passes them through as elevator = -25 long_trim deg, PLA = 100 throttle_trim %).
 struct Point {
-  double theta_deg, el_deg, pla_pct;
+  double theta_deg, long_trim, throttle_trim;
 };
 struct Eval {
   double r[3];                      // d2h/dt2, dV/dt [ft/s^2], dq/dt [rad/s^2] (geodetic h)
@@ -180,7 +182,7 @@ Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft, double 
   o.outputs = false;
   o.end_time = 10.0;
   o.dt = 0.001;
-  o.properties = {{"fcs/f16/elevator-deg", x.el_deg}, {"fcs/f16/throttle-pct", x.pla_pct}};
+  o.properties = {{"fcs/f16/long-trim", x.long_trim}, {"fcs/f16/throttle-trim", x.throttle_trim}};
   Simulation sim = Simulation::load(o);
   sim.run_ic();
   const auto& p = sim.model().props;
@@ -202,15 +204,15 @@ Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft, double 
 // Newton on (theta, elevator, throttle) for zero body accelerations, finite-difference Jacobian.
 // Stand-in until the trim module (branch trim) lands; then this becomes a TrimSpec.
 Point trim(const fs::path& root, double alt_ic_ft, double delta) {
-  Point x{2.65, -3.24, 13.9};
-  const double step[3] = {1e-4, 1e-4, 1e-3};
+  Point x{2.65, 0.1296, 0.139};
+  const double step[3] = {1e-4, 4e-6, 1e-5};
   for (int it = 0; it < 8; ++it) {
     const Eval e0 = evaluate_at(root, x, alt_ic_ft, delta);
     if (std::fabs(e0.r[0]) < 1e-6 && std::fabs(e0.r[1]) < 1e-6 && std::fabs(e0.r[2]) < 1e-8) break;
     double J[3][3];
     for (int k = 0; k < 3; ++k) {
       Point xk = x;
-      (k == 0 ? xk.theta_deg : k == 1 ? xk.el_deg : xk.pla_pct) += step[k];
+      (k == 0 ? xk.theta_deg : k == 1 ? xk.long_trim : xk.throttle_trim) += step[k];
       const Eval ek = evaluate_at(root, xk, alt_ic_ft, delta);
       for (int i = 0; i < 3; ++i) J[i][k] = (ek.r[i] - e0.r[i]) / step[k];
     }
@@ -229,8 +231,8 @@ Point trim(const fs::path& root, double alt_ic_ft, double delta) {
       dx[k] = det3(a) / d;
     }
     x.theta_deg += dx[0];
-    x.el_deg += dx[1];
-    x.pla_pct += dx[2];
+    x.long_trim += dx[1];
+    x.throttle_trim += dx[2];
   }
   return x;
 }
@@ -258,23 +260,23 @@ TEST(NescF16, Atmos11TrimAndOpenLoop) {
   const fs::path root = make_f16_root();
   // NESC altitude is height above the ellipsoid; correct the IC's altitudeMSL once so that
   // position/h-sl-ft starts at exactly 10,013 ft.
-  const Eval first = evaluate_at(root, {2.6389, -3.24, 13.9}, 10013.0, 0.0);
+  const Eval first = evaluate_at(root, {2.6389, 0.1296, 0.139}, 10013.0, 0.0);
   const double alt_ic = 10013.0 + (10013.0 - first.h_ft);
   const Point x = trim(root, alt_ic, first.delta_rad);
   const Eval e = evaluate_at(root, x, alt_ic, first.delta_rad);
   EXPECT_NEAR(e.h_ft, 10013.0, 1e-3);
   std::printf("Atmos_11 trim: theta %.5f deg, elevator %.4f deg, PLA %.4f %%, aero Fz %.2f lbf\n",
-              x.theta_deg, x.el_deg, x.pla_pct, e.fz_aero);
+              x.theta_deg, -25.0 * x.long_trim, 100.0 * x.throttle_trim, e.fz_aero);
   // Issue tolerances: theta 2.6389 deg within 0.002 deg, aero Fz -20401.3 lbf within 1 lbf.
   EXPECT_NEAR(x.theta_deg, 2.6389, 0.002)
-      << "trimmed elevator " << x.el_deg << " deg, PLA " << x.pla_pct;
+      << "trimmed stick " << x.long_trim << ", throttle " << x.throttle_trim;
   EXPECT_NEAR(e.fz_aero, -20401.3, 1.0);
   for (double r : e.r) EXPECT_LT(std::fabs(r), 1e-5) << "trim did not converge";
   std::ostringstream cmd;
   cmd.precision(17);
   cmd << sortie_exe().string() << " run --script=scripts/Atmos_11.xml --root='" << root.string()
-      << "' --initfile=reset_trim --property=fcs/f16/elevator-deg=" << x.el_deg
-      << " --property=fcs/f16/throttle-pct=" << x.pla_pct;
+      << "' --initfile=reset_trim --property=fcs/f16/long-trim=" << x.long_trim
+      << " --property=fcs/f16/throttle-trim=" << x.throttle_trim;
   const auto r = run_command(cmd.str(), root);
   ASSERT_EQ(r.exit_code, 0) << cmd.str() << "\n" << r.output;
   const Table out = read_csv(root / "Atmos_11.csv");

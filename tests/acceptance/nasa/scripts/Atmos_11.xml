@@ -3,8 +3,9 @@
   <description>NASA/TM-2015-218675 check case Atmos_11: the NESC F-16 (DAVE-ML aero, prop,
     inertia) trimmed for level flight at 10,013 ft and 565.685 ft/s, then flown open loop for 180 s
     (definition in ../shared/reference/nasa/CASES.md). 10 Hz output with the NESC column names.
-    The elevator and power lever angle (fcs/f16/*) default to the F-16 package README's trim;
-    the test trims the deck and passes its own with --property and --initfile.</description>
+    The trimmed stick and throttle (fcs/f16/long-trim, throttle-trim, through F16_control.dml with
+    its SAS and autopilot off) default to the F-16 package README's trim; the test trims the deck
+    and passes its own with --property and --initfile.</description>
   <use aircraft="f16" initialize="reset_Atmos_11"/>
   <run start="0.0" end="180" dt="0.001">
     <!-- Adams-Bashforth 4 (JSBSim's eAdamsBashforth4 = 5) for all four integrators at 1 kHz:

@@ -41,13 +41,62 @@
     </daveml>
   </mass_balance>
   <system name="f16-controls">
-    <!-- Surface and power-lever positions the DAVE-ML models read; set by the script (open loop)
-         or written by a control law. -->
-    <!-- Defaults: the package README's level trim at 10,013 ft (elevator -3.2410 deg, 13.9019%). -->
-    <property value="-3.2410"> fcs/f16/elevator-deg </property>
-    <property value="0.0"> fcs/f16/aileron-deg </property>
-    <property value="0.0"> fcs/f16/rudder-deg </property>
-    <property value="13.9019"> fcs/f16/throttle-pct </property>
+    <!-- F16_control.dml (SAS and autopilot) drives the surfaces and the power lever. With the SAS
+         and the autopilot off it passes the trimmed controls through: elevator = -25 long-trim
+         deg, power lever = 100 throttle-trim %. Defaults: the package README's trim at 10,013 ft
+         (stick 12.96% aft -> elevator -3.24 deg, throttle 13.9019%). -->
+    <property value="0.1296382327486013"> fcs/f16/long-trim </property>
+    <property value="0.1390191130965607"> fcs/f16/throttle-trim </property>
+    <property value="0"> fcs/f16/sas-on </property>
+    <property value="0"> fcs/f16/ap-on </property>
+    <property value="10013.0"> fcs/f16/altitude-cmd-ft </property>
+    <property value="287.8088596053291"> fcs/f16/keas-cmd </property>
+    <property value="45.0"> fcs/f16/course-cmd-deg </property>
+    <!-- The control law's Euler angles are relative to the geodetic horizon; ours (as JSBSim's)
+         are relative to the geocentric one, tilted by delta = geodetic - geocentric latitude about
+         east. First-order corrections (errors of order delta^2, 1e-5 rad here). -->
+    <function name="fcs/f16/delta-lat-deg">
+      <product> <difference> <property>position/lat-geod-rad</property>
+                             <property>position/lat-gc-rad</property> </difference>
+                <value>57.29577951308232</value> </product>
+    </function>
+    <function name="fcs/f16/theta-geod-deg">
+      <sum> <property>attitude/theta-deg</property>
+            <product> <property>fcs/f16/delta-lat-deg</property> <cos><property>attitude/psi-rad</property></cos> </product> </sum>
+    </function>
+    <function name="fcs/f16/phi-geod-deg">
+      <sum> <property>attitude/phi-deg</property>
+            <product> <property>fcs/f16/delta-lat-deg</property> <sin><property>attitude/psi-rad</property></sin> </product> </sum>
+    </function>
+    <function name="fcs/f16/psi-geod-deg">
+      <sum> <property>attitude/psi-deg</property>
+            <product> <property>fcs/f16/delta-lat-deg</property> <sin><property>attitude/psi-rad</property></sin>
+                      <tan><property>attitude/theta-rad</property></tan> </product> </sum>
+    </function>
+    <daveml file="F16_control.dml" prefix="daveml/control">
+      <input var="stabilityAugmentationOn_disc" property="fcs/f16/sas-on"/>
+      <input var="autopilotOn_disc" property="fcs/f16/ap-on"/>
+      <input var="trimmedPilotControl_throttle" property="fcs/f16/throttle-trim"/>
+      <input var="trimmedPilotControl_long" property="fcs/f16/long-trim"/>
+      <input var="equivalentAirspeedCommand" property="fcs/f16/keas-cmd" unit="KTS"/>
+      <input var="altitudeMslCommand" property="fcs/f16/altitude-cmd-ft" unit="FT"/>
+      <input var="trueBaseCourseCommand" property="fcs/f16/course-cmd-deg" unit="DEG"/>
+      <input var="lateralDeviationError" value="0"/>
+      <input var="altitudeMsl" property="position/h-sl-ft" unit="FT"/>
+      <input var="equivalentAirspeed" property="velocities/ve-kts" unit="KTS"/>
+      <input var="angleOfAttack" property="aero/alpha-deg" unit="DEG"/>
+      <input var="angleOfSideslip" property="aero/beta-deg" unit="DEG"/>
+      <input var="eulerAngle_Roll" property="fcs/f16/phi-geod-deg" unit="DEG"/>
+      <input var="eulerAngle_Pitch" property="fcs/f16/theta-geod-deg" unit="DEG"/>
+      <input var="eulerAngle_Yaw" property="fcs/f16/psi-geod-deg" unit="DEG"/>
+      <input var="bodyAngularRate_Roll" property="velocities/p-rad_sec" unit="RAD/SEC"/>
+      <input var="bodyAngularRate_Pitch" property="velocities/q-rad_sec" unit="RAD/SEC"/>
+      <input var="bodyAngularRate_Yaw" property="velocities/r-rad_sec" unit="RAD/SEC"/>
+      <output var="elevatorDeflection" property="fcs/f16/elevator-deg"/>
+      <output var="aileronDeflection" property="fcs/f16/aileron-deg"/>
+      <output var="rudderDeflection" property="fcs/f16/rudder-deg"/>
+      <output var="powerLeverAngle" property="fcs/f16/throttle-pct"/>
+    </daveml>
   </system>
   <aerodynamics>
     <daveml file="F16_aero.dml" prefix="daveml/aero">
