@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 
@@ -167,13 +168,23 @@ struct Point {
 struct Eval {
   double r[3];                      // d2h/dt2, dV/dt [ft/s^2], dq/dt [rad/s^2] (geodetic h)
   double fz_aero, h_ft, delta_rad;  // at t = 0; delta: geodetic - geocentric latitude
+  double keas;
+  double lqr_long, lqr_throttle;  // F16_control's switched LQR outputs (0 with the SAS off)
 };
 
 // Level, unaccelerated flight over the curved rotating Earth: the body accelerations are not
 // zero (the path curves with the Earth), so the residuals are the changes of altitude, airspeed
 // and pitch rate: vertical
 // acceleration d2h/dt2, dV/dt and dq/dt over the first 0.02 s.
-Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft, double delta_rad) {
+// Autopilot settings the trim runs with (F16_control's trimmed stick and throttle then absorb
+// its constant outputs, so the engaged autopilot starts in equilibrium).
+struct Autopilot {
+  bool on = false;
+  double keas_cmd = 0.0;
+};
+
+Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft, double delta_rad,
+                 const Autopilot& ap = {}) {
   write_reset_geodetic(root, x.theta_deg, delta_rad, alt_ic_ft);
   RunOptions o;
   o.root = root;
@@ -183,6 +194,10 @@ Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft, double 
   o.end_time = 10.0;
   o.dt = 0.001;
   o.properties = {{"fcs/f16/long-trim", x.long_trim}, {"fcs/f16/throttle-trim", x.throttle_trim}};
+  if (ap.on)
+    o.properties.insert(
+        o.properties.end(),
+        {{"fcs/f16/sas-on", 1.0}, {"fcs/f16/ap-on", 1.0}, {"fcs/f16/keas-cmd", ap.keas_cmd}});
   Simulation sim = Simulation::load(o);
   sim.run_ic();
   const auto& p = sim.model().props;
@@ -193,7 +208,10 @@ Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft, double 
   Eval e{{},
          get("forces/fbz-aero-lbs"),
          get("position/h-sl-ft"),
-         (get("position/lat-geod-deg") - get("position/lat-gc-deg")) * std::numbers::pi / 180.0};
+         (get("position/lat-geod-deg") - get("position/lat-gc-deg")) * std::numbers::pi / 180.0,
+         get("velocities/ve-kts"),
+         get("daveml/control/longLQRsw"),
+         get("daveml/control/throttleLQRsw")};
   const double T = 0.02;  // 20 steps: the accelerations at t = 0, before any mode responds
   for (int k = 0; k < 20; ++k) sim.step();
   e.r[0] = 2.0 * (get(names[0]) - start[0]) / (T * T);
@@ -203,17 +221,17 @@ Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft, double 
 
 // Newton on (theta, elevator, throttle) for zero body accelerations, finite-difference Jacobian.
 // Stand-in until the trim module (branch trim) lands; then this becomes a TrimSpec.
-Point trim(const fs::path& root, double alt_ic_ft, double delta) {
+Point trim(const fs::path& root, double alt_ic_ft, double delta, const Autopilot& ap = {}) {
   Point x{2.65, 0.1296, 0.139};
   const double step[3] = {1e-4, 4e-6, 1e-5};
   for (int it = 0; it < 8; ++it) {
-    const Eval e0 = evaluate_at(root, x, alt_ic_ft, delta);
+    const Eval e0 = evaluate_at(root, x, alt_ic_ft, delta, ap);
     if (std::fabs(e0.r[0]) < 1e-6 && std::fabs(e0.r[1]) < 1e-6 && std::fabs(e0.r[2]) < 1e-8) break;
     double J[3][3];
     for (int k = 0; k < 3; ++k) {
       Point xk = x;
       (k == 0 ? xk.theta_deg : k == 1 ? xk.long_trim : xk.throttle_trim) += step[k];
-      const Eval ek = evaluate_at(root, xk, alt_ic_ft, delta);
+      const Eval ek = evaluate_at(root, xk, alt_ic_ft, delta, ap);
       for (int i = 0; i < 3; ++i) J[i][k] = (ek.r[i] - e0.r[i]) / step[k];
     }
     // Cramer's rule for J dx = -r.
@@ -256,14 +274,46 @@ Table track(const Table& t, const std::string& time_col) {
   return out;
 }
 
-TEST(NescF16, Atmos11TrimAndOpenLoop) {
-  const fs::path root = make_f16_root();
+struct Trimmed {
+  Point x;
+  Eval at;  // the trimmed state at t = 0
+  Autopilot ap;
+};
+
+// Atmos_11's trim; leaves reset_trim.xml holding the trimmed initial state.
+Trimmed trim_atmos11(const fs::path& root, bool autopilot) {
   // NESC altitude is height above the ellipsoid; correct the IC's altitudeMSL once so that
   // position/h-sl-ft starts at exactly 10,013 ft.
   const Eval first = evaluate_at(root, {2.6389, 0.1296, 0.139}, 10013.0, 0.0);
   const double alt_ic = 10013.0 + (10013.0 - first.h_ft);
-  const Point x = trim(root, alt_ic, first.delta_rad);
-  const Eval e = evaluate_at(root, x, alt_ic, first.delta_rad);
+  Point x = trim(root, alt_ic, first.delta_rad, {});
+  const Eval open_loop = evaluate_at(root, x, alt_ic, first.delta_rad);
+  if (!autopilot) return {x, open_loop, {}};
+  // Engaged, the SAS/autopilot adds its LQR outputs (functions of the state only, which is the
+  // same trimmed state) to the trimmed stick and throttle: take them out so the totals, and so
+  // the surfaces, stay those of the open-loop trim. The airspeed to hold is the trimmed one.
+  const Autopilot ap{true, open_loop.keas};
+  const Eval engaged = evaluate_at(root, x, alt_ic, first.delta_rad, ap);
+  x.long_trim -= engaged.lqr_long;
+  x.throttle_trim -= engaged.lqr_throttle;
+  return {x, evaluate_at(root, x, alt_ic, first.delta_rad, ap), ap};
+}
+
+std::string run_with_trim(const fs::path& root, const std::string& script, const Trimmed& t) {
+  std::ostringstream cmd;
+  cmd.precision(17);
+  cmd << sortie_exe().string() << " run --script=scripts/" << script << " --root='" << root.string()
+      << "' --initfile=reset_trim --property=fcs/f16/long-trim=" << t.x.long_trim
+      << " --property=fcs/f16/throttle-trim=" << t.x.throttle_trim;
+  if (t.ap.on) cmd << " --property=fcs/f16/keas-cmd=" << t.ap.keas_cmd;
+  return cmd.str();
+}
+
+TEST(NescF16, Atmos11TrimAndOpenLoop) {
+  const fs::path root = make_f16_root();
+  const Trimmed t = trim_atmos11(root, false);
+  const Point& x = t.x;
+  const Eval& e = t.at;
   EXPECT_NEAR(e.h_ft, 10013.0, 1e-3);
   std::printf("Atmos_11 trim: theta %.5f deg, elevator %.4f deg, PLA %.4f %%, aero Fz %.2f lbf\n",
               x.theta_deg, -25.0 * x.long_trim, 100.0 * x.throttle_trim, e.fz_aero);
@@ -272,13 +322,9 @@ TEST(NescF16, Atmos11TrimAndOpenLoop) {
       << "trimmed stick " << x.long_trim << ", throttle " << x.throttle_trim;
   EXPECT_NEAR(e.fz_aero, -20401.3, 1.0);
   for (double r : e.r) EXPECT_LT(std::fabs(r), 1e-5) << "trim did not converge";
-  std::ostringstream cmd;
-  cmd.precision(17);
-  cmd << sortie_exe().string() << " run --script=scripts/Atmos_11.xml --root='" << root.string()
-      << "' --initfile=reset_trim --property=fcs/f16/long-trim=" << x.long_trim
-      << " --property=fcs/f16/throttle-trim=" << x.throttle_trim;
-  const auto r = run_command(cmd.str(), root);
-  ASSERT_EQ(r.exit_code, 0) << cmd.str() << "\n" << r.output;
+  const std::string cmd = run_with_trim(root, "Atmos_11.xml", t);
+  const auto r = run_command(cmd, root);
+  ASSERT_EQ(r.exit_code, 0) << cmd << "\n" << r.output;
   const Table out = read_csv(root / "Atmos_11.csv");
   ASSERT_EQ(out.rows(), 1801u);
   const Table ours = track(out, "Time");
@@ -299,6 +345,80 @@ TEST(NescF16, Atmos11TrimAndOpenLoop) {
     }
   }
   if (!HasFailure()) fs::remove_all(root);
+}
+
+// NESC pitch, altitude and airspeed (from the Earth-relative velocity: no wind) of one table.
+Table longitudinal(const Table& t, const std::string& time_col) {
+  Table out;
+  out.source = t.source;
+  out.names = {time_col, "altitudeMsl_ft", "eulerAngle_deg_Pitch", "speed_ft_s"};
+  out.columns = {
+      t.column(time_col), t.column("altitudeMsl_ft"), t.column("eulerAngle_deg_Pitch"), {}};
+  const auto &vx = t.column("feVelocity_ft_s_X"), &vy = t.column("feVelocity_ft_s_Y"),
+             &vz = t.column("feVelocity_ft_s_Z");
+  for (std::size_t i = 0; i < vx.size(); ++i)
+    out.columns[3].push_back(std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]));
+  return out;
+}
+
+// Atmos_13p1/13p2: at every output time in 0..20 s our altitude, pitch and airspeed lie within
+// the spread (min..max) of SIM 02, 04 and 05, widened on each side by `margin` times the widest
+// that spread gets over the run (the simulations' own disagreement sets the scale).
+void fly_autopilot_case(const std::string& id, const std::string& folder,
+                        const std::map<std::string, double>& margin) {
+  const fs::path root = make_f16_root();
+  const Trimmed t = trim_atmos11(root, true);  // with the autopilot engaged, as it flies
+  // Engaged, the control law reads the air data of the previous evaluation (systems run before
+  // the auxiliary stage), which leaves ~1e-3 of the open-loop trim's 1e-6 residuals.
+  for (double res : t.at.r)
+    EXPECT_LT(std::fabs(res), 2e-3) << "not in equilibrium with the autopilot on: " << res;
+  const std::string cmd = run_with_trim(root, id + ".xml", t);
+  const auto r = run_command(cmd, root);
+  ASSERT_EQ(r.exit_code, 0) << cmd << "\n" << r.output;
+  const Table ours = longitudinal(read_csv(root / (id + ".csv")), "Time");
+  ASSERT_EQ(ours.rows(), 201u);
+  std::vector<Table> refs;
+  for (const char* sim : {"02", "04", "05"})
+    refs.push_back(longitudinal(
+        read_csv(reference_dir() / "nasa/atmos" / folder / (id + "_sim_" + sim + ".csv")), "time"));
+  for (const auto& [col, m] : margin) {
+    double worst = 0.0, worst_t = 0.0, width = 0.0;
+    for (std::size_t i = 0; i < ours.rows(); ++i) {
+      const double time = ours.column("Time")[i], x = ours.column(col)[i];
+      double lo = HUGE_VAL, hi = -HUGE_VAL;
+      for (const auto& ref : refs) {
+        const auto y = interpolate(ref, "time", col, time, 1e-6);
+        ASSERT_TRUE(y) << ref.source << " does not cover t = " << time;
+        lo = std::min(lo, *y), hi = std::max(hi, *y);
+      }
+      const double outside = std::max(lo - x, x - hi);
+      if (outside > worst) worst = outside, worst_t = time;
+      width = std::max(width, hi - lo);
+    }
+    std::printf("%s %s: furthest outside the SIM 02/04/05 spread %.4f (max spread %.4f)\n",
+                id.c_str(), col.c_str(), worst, width);
+    EXPECT_LE(worst, m * width) << id << " " << col << " leaves the SIM 02/04/05 spread by "
+                                << worst << " at t = " << worst_t;
+  }
+  if (!::testing::Test::HasFailure()) fs::remove_all(root);
+}
+
+// Margin 2% of the widest spread: we measure up to 1% (0.003 ft/s of 0.30 ft/s on 13p1's
+// airspeed), from output sampling and the control law's one-evaluation lag on air data.
+constexpr double kSpreadMargin = 0.02;
+
+TEST(NescF16, Atmos13p1AltitudeChange) {
+  fly_autopilot_case("Atmos_13p1", "Atmos_13p1_SubsonicAltitudeChangeF16",
+                     {{"altitudeMsl_ft", kSpreadMargin},
+                      {"eulerAngle_deg_Pitch", kSpreadMargin},
+                      {"speed_ft_s", kSpreadMargin}});
+}
+
+TEST(NescF16, Atmos13p2AirspeedChange) {
+  fly_autopilot_case("Atmos_13p2", "Atmos_13p2_SubsonicAirspeedChangeF16",
+                     {{"altitudeMsl_ft", kSpreadMargin},
+                      {"eulerAngle_deg_Pitch", kSpreadMargin},
+                      {"speed_ft_s", kSpreadMargin}});
 }
 
 }  // namespace
