@@ -151,6 +151,55 @@ const DmlVariable* DmlModel::find(std::string_view id_or_name) const {
   return nullptr;
 }
 
+namespace {
+
+// A <calculation>: the MathML under its <math>, limited by the variable's minValue/maxValue.
+Definition calculation(const Element& var_el, const Element& calc, std::size_t vi, DmlModel& m,
+                       const dml::VarTable& table) {
+  const Element* math = nullptr;
+  for (const auto& k : calc.children)
+    if (local(k.name) == "math") math = &k;
+  if (!math) calc.fail("<calculation> needs a <math> element");
+  define_once(m, vi, var_el);
+  Definition d{vi, {}, {}, var_el.loc};
+  d.expr = dml::compile_mathml(*math, table, d.deps, m.vars[vi].min, m.vars[vi].max);
+  return d;
+}
+
+Definition table_function(const Element& fn, DmlModel& m, const dml::VarTable& table,
+                          const dml::TableDefs& tdefs) {
+  dml::TableFunction tf = dml::compile_table_function(fn, table, tdefs);
+  define_once(m, tf.output, fn);
+  std::vector<PropId> keys;
+  for (std::size_t in : tf.inputs) keys.push_back(m.vars[in].slot);
+  const DmlVariable& out = m.vars[tf.output];
+  return {tf.output, dml::table_expr(std::move(tf.table), keys, out.min, out.max), tf.inputs,
+          fn.loc};
+}
+
+std::vector<Definition> definitions(const Element& root, DmlModel& m, const dml::VarTable& table) {
+  dml::TableDefs tdefs;
+  collect_defs(root, tdefs);
+  std::vector<Definition> defs;
+  std::size_t vi = 0;
+  for (const auto& c : root.children) {
+    const std::string n = local(c.name);
+    if (n == "variableDef") {
+      if (const Element* calc = c.child("calculation"))
+        defs.push_back(calculation(c, *calc, vi, m, table));
+      ++vi;
+    } else if (n == "function") {
+      defs.push_back(table_function(c, m, table, tdefs));
+    } else if (std::none_of(std::begin(kIgnoredTop), std::end(kIgnoredTop),
+                            [&](const char* k) { return n == k; })) {
+      c.fail("unknown DAVE-ML element <" + c.name + ">");
+    }
+  }
+  return defs;
+}
+
+}  // namespace
+
 DmlModel compile_daveml(const Element& root, PropertyRegistry& props, const std::string& prefix) {
   if (local(root.name) != "DAVEfunc")
     root.fail("not a DAVE-ML file: the root element is <" + root.name + ">, not <DAVEfunc>");
@@ -166,39 +215,7 @@ DmlModel compile_daveml(const Element& root, PropertyRegistry& props, const std:
       c.fail("variable \"" + v.id + "\" is defined twice");
     m.vars.push_back(std::move(v));
   }
-  dml::TableDefs tdefs;
-  collect_defs(root, tdefs);
-  std::vector<Definition> defs;
-  std::size_t vi = 0;
-  for (const auto& c : root.children) {
-    const std::string n = local(c.name);
-    if (n == "variableDef") {
-      if (const Element* calc = c.child("calculation")) {
-        const Element* math = nullptr;
-        for (const auto& k : calc->children)
-          if (local(k.name) == "math") math = &k;
-        if (!math) calc->fail("<calculation> needs a <math> element");
-        define_once(m, vi, c);
-        Definition d{vi, {}, {}, c.loc};
-        d.expr = dml::compile_mathml(*math, table, d.deps, m.vars[vi].min, m.vars[vi].max);
-        defs.push_back(std::move(d));
-      }
-      ++vi;
-    } else if (n == "function") {
-      dml::TableFunction tf = dml::compile_table_function(c, table, tdefs);
-      define_once(m, tf.output, c);
-      std::vector<PropId> keys;
-      for (std::size_t in : tf.inputs) keys.push_back(m.vars[in].slot);
-      const DmlVariable& out = m.vars[tf.output];
-      defs.push_back({tf.output, dml::table_expr(std::move(tf.table), keys, out.min, out.max),
-                      tf.inputs, c.loc});
-    } else if (n == "checkData") {
-      continue;  // after the program exists
-    } else if (std::none_of(std::begin(kIgnoredTop), std::end(kIgnoredTop),
-                            [&](const char* k) { return n == k; })) {
-      c.fail("unknown DAVE-ML element <" + c.name + ">");
-    }
-  }
+  const std::vector<Definition> defs = definitions(root, m, table);
   for (std::size_t i : Orderer(m.vars, defs).order()) {
     const Definition& d = defs[i];
     Function f;

@@ -83,6 +83,8 @@ class MathBuilder {
   void cn(const Element& el);
   void apply(const Element& el);
   void special(const std::string& op, const Element& opel, const std::vector<const Element*>& args);
+  void log_or_root(const std::string& op, const Element& opel,
+                   const std::vector<const Element*>& args);
   void nary(Op op, const std::vector<const Element*>& args);
   void piecewise(const Element& el);
   void pieces(const std::vector<const Element*>& ps, std::size_t k, const Element* otherwise);
@@ -174,47 +176,7 @@ void MathBuilder::special(const std::string& op, const Element& opel,
     for (const Element* a : args) expr(*a);
     return close(at, 2);
   }
-  if (op == "log" || op == "root") {
-    // Optional qualifier first: <logbase> (default 10) or <degree> (default 2).
-    const char* qual = op == "log" ? "logbase" : "degree";
-    const Element* q = nullptr;
-    std::vector<const Element*> rest;
-    for (const Element* a : args) {
-      if (local(a->name) == qual)
-        q = a;
-      else
-        rest.push_back(a);
-    }
-    if (rest.size() != 1)
-      opel.fail("<" + op + "> takes one argument, found " + std::to_string(rest.size()));
-    auto qkids = q ? element_children(*q) : std::vector<const Element*>{};
-    if (q && qkids.size() != 1) q->fail("<" + std::string(qual) + "> needs one expression");
-    if (op == "log" && !q) {
-      const std::uint32_t at = open(Op::kLog10);
-      expr(*rest[0]);
-      return close(at, 1);
-    }
-    if (op == "log") {  // log_b(x) = ln(x) / ln(b)
-      const std::uint32_t at = open(Op::kQuotient);
-      const std::uint32_t a1 = open(Op::kLn);
-      expr(*rest[0]);
-      close(a1, 1);
-      const std::uint32_t a2 = open(Op::kLn);
-      expr(*qkids[0]);
-      close(a2, 1);
-      return close(at, 2);
-    }
-    const std::uint32_t at = open(Op::kPow);  // root: x^(1/n)
-    expr(*rest[0]);
-    const std::uint32_t d = open(Op::kQuotient);
-    constant(1.0);
-    if (q)
-      expr(*qkids[0]);
-    else
-      constant(2.0);
-    close(d, 2);
-    return close(at, 2);
-  }
+  if (op == "log" || op == "root") return log_or_root(op, opel, args);
   if (op == "csymbol") {
     const std::string url = opel.attr_or("definitionURL", "");
     const std::string text = opel.trimmed_text();
@@ -226,6 +188,50 @@ void MathBuilder::special(const std::string& op, const Element& opel,
     return close(at, 2);
   }
   opel.fail("unknown MathML element <" + opel.name + ">");
+}
+
+// log with an optional <logbase> (default 10), root with an optional <degree> (default 2).
+void MathBuilder::log_or_root(const std::string& op, const Element& opel,
+                              const std::vector<const Element*>& args) {
+  // Optional qualifier first: <logbase> (default 10) or <degree> (default 2).
+  const char* qual = op == "log" ? "logbase" : "degree";
+  const Element* q = nullptr;
+  std::vector<const Element*> rest;
+  for (const Element* a : args) {
+    if (local(a->name) == qual)
+      q = a;
+    else
+      rest.push_back(a);
+  }
+  if (rest.size() != 1)
+    opel.fail("<" + op + "> takes one argument, found " + std::to_string(rest.size()));
+  auto qkids = q ? element_children(*q) : std::vector<const Element*>{};
+  if (q && qkids.size() != 1) q->fail("<" + std::string(qual) + "> needs one expression");
+  if (op == "log" && !q) {
+    const std::uint32_t at = open(Op::kLog10);
+    expr(*rest[0]);
+    return close(at, 1);
+  }
+  if (op == "log") {  // log_b(x) = ln(x) / ln(b)
+    const std::uint32_t at = open(Op::kQuotient);
+    const std::uint32_t a1 = open(Op::kLn);
+    expr(*rest[0]);
+    close(a1, 1);
+    const std::uint32_t a2 = open(Op::kLn);
+    expr(*qkids[0]);
+    close(a2, 1);
+    return close(at, 2);
+  }
+  const std::uint32_t at = open(Op::kPow);  // root: x^(1/n)
+  expr(*rest[0]);
+  const std::uint32_t d = open(Op::kQuotient);
+  constant(1.0);
+  if (q)
+    expr(*qkids[0]);
+  else
+    constant(2.0);
+  close(d, 2);
+  return close(at, 2);
 }
 
 void MathBuilder::piecewise(const Element& el) {
