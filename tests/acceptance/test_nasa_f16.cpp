@@ -309,6 +309,28 @@ std::string run_with_trim(const fs::path& root, const std::string& script, const
   return cmd.str();
 }
 
+// F16_inertia.dml through <mass_balance><daveml>: the package's mass properties, the CG 1.132 ft
+// (10% of the 11.32 ft MAC) ahead of the 35% MAC reference, and Ixz as a positive integral.
+TEST(NescF16, InertiaFromDaveml) {
+  const fs::path root = make_f16_root();
+  RunOptions o;
+  o.root = root;
+  o.aircraft = "f16";
+  o.initfile = "reset_Atmos_11";
+  o.outputs = false;
+  Simulation sim = Simulation::load(o);
+  sim.run_ic();
+  auto get = [&](const char* n) { return sim.state().v[*sim.model().props.find(n)]; };
+  EXPECT_NEAR(get("inertia/mass-slugs"), 637.1595, 1e-9);
+  EXPECT_NEAR(get("inertia/ixx-slugs_ft2"), 9496.0, 1e-9);
+  EXPECT_NEAR(get("inertia/iyy-slugs_ft2"), 55814.0, 1e-9);
+  EXPECT_NEAR(get("inertia/izz-slugs_ft2"), 63100.0, 1e-9);
+  EXPECT_NEAR(get("inertia/ixz-slugs_ft2"), 982.0, 1e-9);
+  EXPECT_NEAR(get("inertia/cg-x-in"), -0.1 * 11.32 * 12.0, 1e-9);
+  EXPECT_NEAR(get("inertia/cg-z-in"), 0.0, 1e-12);
+  fs::remove_all(root);
+}
+
 TEST(NescF16, Atmos11TrimAndOpenLoop) {
   const fs::path root = make_f16_root();
   const Trimmed t = trim_atmos11(root, false);
