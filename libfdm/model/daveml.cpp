@@ -262,6 +262,7 @@ constexpr UnitAlias kUnitAliases[] = {
     {"KCAS", "KTS"},
     {"lbf", "LBS"},
     {"lb", "LBS"},
+    {"lbm", "LBS"},
     {"N", "N"},
     {"slug", "SLUG"},
     {"kg", "KG"},

@@ -98,6 +98,22 @@ Element entry(const std::string& name, double value, const char* unit, const Sou
   return e;
 }
 
+// <location name="CG"> from the CM offset relative to the AERORP (body axes, ft).
+Element cg_location(const Eigen::Vector3d& rp_in, const Eigen::Vector3d& off_ft,
+                    const SourceLoc& at) {
+  Element loc;
+  loc.name = "location";
+  loc.loc = at;
+  loc.attrs = {{"name", "CG"}, {"unit", "IN"}};
+  const Eigen::Vector3d cg(rp_in[0] - 12.0 * off_ft[0], rp_in[1] + 12.0 * off_ft[1],
+                           rp_in[2] - 12.0 * off_ft[2]);
+  for (int i = 0; i < 3; ++i) {
+    loc.children.push_back(entry(std::string(1, char('x' + i)), cg[i], "IN", at));
+    loc.children.back().attrs.clear();
+  }
+  return loc;
+}
+
 // Evaluate the model once with its fixed inputs; entries for <mass_balance> go to `mb`.
 void expand_one(const Element& el, const fs::path& aircraft_dir, const Eigen::Vector3d& rp,
                 Element& mb) {
@@ -143,18 +159,7 @@ void expand_one(const Element& el, const fs::path& aircraft_dir, const Eigen::Ve
       c->fail("unknown element=\"" + what + "\" (ixx iyy izz ixy ixz iyz emptywt cg-offset-x/y/z)");
     }
   }
-  if (have_cg) {
-    Element loc;
-    loc.name = "location";
-    loc.loc = el.loc;
-    loc.attrs = {{"name", "CG"}, {"unit", "IN"}};
-    const Eigen::Vector3d cg(rp[0] - 12.0 * cg_off[0], rp[1] + 12.0 * cg_off[1],
-                             rp[2] - 12.0 * cg_off[2]);
-    for (int i = 0; i < 3; ++i)
-      loc.children.push_back(entry(std::string(1, char('x' + i)), cg[i], "IN", el.loc));
-    for (auto& e : loc.children) e.attrs.clear();
-    mb.children.push_back(std::move(loc));
-  }
+  if (have_cg) mb.children.push_back(cg_location(rp, cg_off, el.loc));
 }
 
 }  // namespace
