@@ -109,6 +109,15 @@ DmlCheckResult run_check_data(const DmlModel& m, const PropertyRegistry& props) 
           s.loc.file.c_str(), s.loc.line, var.name.c_str(), got, s.value, tol, got - s.value);
       bad.emplace_back(buf);
     }
+    // For a failing shot, the file's internal values show where the model first goes wrong.
+    for (const auto& s : bad.empty() ? std::vector<DmlSignal>{} : shot.internals) {
+      const DmlVariable& var = m.vars[s.var];
+      const double got = v[static_cast<std::size_t>(var.slot)];
+      if (std::fabs(got - s.value) <= 1e-6 * std::max(1.0, std::fabs(s.value))) continue;
+      std::snprintf(buf, sizeof buf, "    internal %s = %.15g, the file lists %.15g",
+                    var.id.c_str(), got, s.value);
+      bad.emplace_back(buf);
+    }
     ++r.shots;
     if (!bad.empty()) ++r.failed_shots;
     std::snprintf(buf, sizeof buf, "%s  %s (%zu outputs)", bad.empty() ? "pass" : "FAIL",
