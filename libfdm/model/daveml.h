@@ -7,7 +7,8 @@
 // Supported: variableDef (isInput/isOutput, initialValue, units), MathML content markup
 // (apply with plus minus times divide power abs sin cos tan arcsin arccos arctan exp ln log
 // [logbase] root floor ceiling min max eq neq gt lt geq leq and or xor not; piecewise/piece/
-// otherwise; ci, cn, pi, exponentiale, true, false; csymbol atan2), breakpointDef,
+// otherwise; ci, cn (also e-notation and rational, "a <sep/> b"), pi, exponentiale, true, false;
+// csymbol atan2), breakpointDef,
 // griddedTableDef/Ref, ungriddedTableDef/Ref, function with independentVarRef/dependentVarRef or
 // independentVarPts/dependentVarPts, and checkData staticShot. Interpolation and extrapolation
 // rules are in daveml_table.h. A piecewise with no true piece and no otherwise yields NaN

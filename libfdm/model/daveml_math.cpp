@@ -117,8 +117,15 @@ void MathBuilder::ci(const Element& el) {
 
 void MathBuilder::cn(const Element& el) {
   const std::string type = el.attr_or("type", "real");
+  if (type == "e-notation" || type == "rational") {
+    // "a <sep/> b": the element tree keeps only the text, so the parts must be blank-separated.
+    const std::vector<double> ab = number_list(el);
+    if (ab.size() != 2 || !el.child("sep"))
+      el.fail("<cn type=\"" + type + "\"> needs \"a <sep/> b\" with blanks around <sep/>");
+    return constant(type == "rational" ? ab[0] / ab[1] : ab[0] * std::pow(10.0, ab[1]));
+  }
   if (type != "real" && type != "integer" && type != "double")
-    el.fail("<cn type=\"" + type + "\"> is not supported (real or integer)");
+    el.fail("<cn type=\"" + type + "\"> is not supported (real, integer, e-notation, rational)");
   double x;
   if (!parse_double(el.text, x)) el.fail("<cn> holds no number: \"" + el.trimmed_text() + "\"");
   constant(x);

@@ -63,6 +63,8 @@ TEST(Daveml, MathOperatorsMatchClosedForm) {
            "<apply><csymbol "
            "definitionURL=\"http://daveml.org/function_spaces.html#atan2\">atan2</csymbol>" +
                X + Y + "</apply>") +
+      calc("en", "<cn type=\"e-notation\">1.5 <sep/> 3</cn>") +
+      calc("ra", "<cn type=\"rational\"> 1 <sep/> 4 </cn>") +
       calc("pw", "<piecewise><piece><cn>1</cn>" + ap("gt", X + Y) + "</piece><piece><cn>2</cn>" +
                      ap("and", ap("lt", X + Y) + ap("geq", Y + X)) +
                      "</piece><otherwise><cn>3</cn></otherwise></piecewise>"));
@@ -84,6 +86,8 @@ TEST(Daveml, MathOperatorsMatchClosedForm) {
   EXPECT_DOUBLE_EQ(c->eval("ab"), xv);
   EXPECT_DOUBLE_EQ(c->eval("a2"), std::atan2(xv, yv));
   EXPECT_DOUBLE_EQ(c->eval("pw"), 2.0);
+  EXPECT_DOUBLE_EQ(c->eval("en"), 1.5e3);
+  EXPECT_DOUBLE_EQ(c->eval("ra"), 0.25);
   EXPECT_DOUBLE_EQ(c->eval("pw", {{"x", 3.0}}), 1.0);
 }
 
@@ -132,9 +136,10 @@ TEST(Daveml, DefinitionsRunInDependencyOrder) {
 }
 
 TEST(Daveml, MinMaxValueLimitAVariable) {
-  auto c = compile(var("x", "<isInput/>") +
-                   "<variableDef varID=\"y\" minValue=\"-1\" maxValue=\"2\"><calculation><math>"
-                   "<apply><times/><ci>x</ci><cn>10</cn></apply></math></calculation></variableDef>\n");
+  auto c =
+      compile(var("x", "<isInput/>") +
+              "<variableDef varID=\"y\" minValue=\"-1\" maxValue=\"2\"><calculation><math>"
+              "<apply><times/><ci>x</ci><cn>10</cn></apply></math></calculation></variableDef>\n");
   EXPECT_DOUBLE_EQ(c->eval("y", {{"x", 0.1}}), 1.0);
   EXPECT_DOUBLE_EQ(c->eval("y", {{"x", 1.0}}), 2.0);
   EXPECT_DOUBLE_EQ(c->eval("y", {{"x", -1.0}}), -1.0);
