@@ -7,4 +7,5 @@ int run_command(const std::vector<std::string>& args);
 int catalog_command(const std::vector<std::string>& args);
 int trim_command(const std::vector<std::string>& args);
 int linearize_command(const std::vector<std::string>& args);
+int check_model_command(const std::vector<std::string>& args);
 }  // namespace sortie::cli

@@ -1,4 +1,5 @@
 #include "libfdm/parse/units.h"
+#include "libfdm/sim/daveml_hook.h"
 #include "libfdm/sim/load_parts.h"
 
 namespace sortie {
@@ -54,6 +55,8 @@ void ModelCompiler::aerodynamics(const Element& el) {
   for (const auto& c : el.children) {
     if (c.name == "function") {
       a.functions.push_back(fc.compile_named(c));
+    } else if (c.name == "daveml") {
+      append_daveml(c, aircraft_dir, m.props, a.functions);
     } else if (c.name == "axis") {
       const std::string name = c.attr_or("name", "");
       const AxisInfo* info = nullptr;

@@ -1,5 +1,6 @@
 #include <cctype>
 
+#include "libfdm/sim/daveml_hook.h"
 #include "libfdm/sim/load_parts.h"
 
 namespace sortie {
@@ -30,6 +31,10 @@ void ModelCompiler::systems(const Element& el) {
         m.atmosphere_functions.push_back({A::kDensity, std::move(f)});
       else
         m.system_functions.push_back(std::move(f));
+      continue;
+    }
+    if (c.name == "daveml") {
+      append_daveml(c, aircraft_dir, m.props, m.system_functions);
       continue;
     }
     if (c.name != "channel") c.fail("unknown element <" + c.name + "> in <" + el.name + ">");

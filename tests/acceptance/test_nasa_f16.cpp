@@ -1,0 +1,447 @@
+// The NESC F-16 from NASA's DAVE-ML package (../shared/reference/nasa/models/F16_package):
+// every checkData shot of F16_aero.dml and F16_prop.dml (as tabulated in
+// nasa/F16_*_checkcases.csv) within the file's own tolerance, `sortie check-model` on both, and
+// check case Atmos_11 (trim at 10,013 ft, then 180 s open loop) on tests/acceptance/nasa's f16
+// deck.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "libfdm/model/daveml.h"
+#include "libfdm/sim/simulation.h"
+#include "tests/support/csv.h"
+#include "tests/support/reference.h"
+
+namespace sortie::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path f16_dir() { return reference_dir() / "nasa/models/F16_package/F16_S119_source"; }
+
+// One CSV line split at commas outside double quotes.
+std::vector<std::string> split_csv(const std::string& line) {
+  std::vector<std::string> out(1);
+  bool quoted = false;
+  for (char c : line) {
+    if (c == '"')
+      quoted = !quoted;
+    else if (c == ',' && !quoted)
+      out.emplace_back();
+    else if (c != '\r')
+      out.back().push_back(c);
+  }
+  return out;
+}
+
+// "in:angleOfAttack [deg]" -> {"in", "angleOfAttack"}
+std::pair<std::string, std::string> column_kind(const std::string& h) {
+  const auto colon = h.find(':');
+  if (colon == std::string::npos) return {"", h};
+  std::string name = h.substr(colon + 1);
+  name = name.substr(0, name.find(' '));
+  return {h.substr(0, colon), name};
+}
+
+// Every row of the check-case table, evaluated by our compiled model.
+void check_table(const std::string& dml, const std::string& csv, std::size_t want_rows) {
+  PropertyRegistry props;
+  const DmlModel m = load_daveml(f16_dir() / dml, props, "daveml");
+  props.finalize();
+  std::ifstream in(reference_dir() / "nasa" / csv);
+  ASSERT_TRUE(in) << csv;
+  std::string line;
+  std::getline(in, line);
+  const auto header = split_csv(line);
+  std::size_t rows = 0, compared = 0;
+  RngStream rng;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    const auto f = split_csv(line);
+    ASSERT_EQ(f.size(), header.size()) << csv << ": " << line;
+    std::vector<double> v = props.initial_values();
+    for (std::size_t c = 1; c < f.size(); ++c) {
+      auto [kind, name] = column_kind(header[c]);
+      if (kind != "in") continue;
+      const DmlVariable* var = m.find(name);
+      ASSERT_NE(var, nullptr) << name;
+      v[var->slot] = std::stod(f[c]);
+    }
+    for (const auto& fn : m.program) v[fn.output] = fn.expr.eval(v.data(), rng);
+    for (std::size_t c = 1; c + 1 < f.size(); ++c) {
+      auto [kind, name] = column_kind(header[c]);
+      if (kind != "out") continue;
+      const DmlVariable* var = m.find(name);
+      ASSERT_NE(var, nullptr) << name;
+      const double want = std::stod(f[c]), tol = std::stod(f[c + 1]);  // next column: tol:
+      EXPECT_NEAR(v[var->slot], want, tol)
+          << csv << " shot \"" << f[0] << "\": " << name << " (tolerance from the file)";
+      ++compared;
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, want_rows) << csv;
+  EXPECT_EQ(rows, m.shots.size()) << dml << " checkData and " << csv << " disagree";
+  EXPECT_EQ(compared, rows * 6 + (dml == "F16_aero.dml" ? rows * 3 : 0));
+}
+
+TEST(NescF16, AeroCheckCases) { check_table("F16_aero.dml", "F16_aero_checkcases.csv", 16); }
+TEST(NescF16, PropCheckCases) { check_table("F16_prop.dml", "F16_prop_checkcases.csv", 9); }
+
+TEST(NescF16, CheckModelCommand) {
+  for (const char* f : {"F16_aero.dml", "F16_prop.dml"}) {
+    const auto r =
+        run_command(sortie_exe().string() + " check-model '" + (f16_dir() / f).string() + "'",
+                    fs::temp_directory_path());
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const std::string want =
+        std::string(f) == "F16_aero.dml" ? "16 of 16 check cases pass" : "9 of 9 check cases pass";
+    EXPECT_NE(r.output.find(want), std::string::npos) << r.output;
+  }
+}
+
+// A JSBSim root in a temp dir: scripts/ linked, aircraft/f16 a real folder holding links to the
+// deck and to NASA's DAVE-ML files (which stay in ../shared/reference), so trim files can be
+// written next to them.
+fs::path make_f16_root() {
+  const fs::path deck = source_dir() / "tests/acceptance/nasa";
+  const fs::path root = make_temp_dir("nasa-f16");
+  fs::create_directory_symlink(deck / "scripts", root / "scripts");
+  fs::create_directories(root / "aircraft/f16");
+  for (const auto& e : fs::directory_iterator(deck / "aircraft/f16"))
+    fs::create_symlink(e.path(), root / "aircraft/f16" / e.path().filename());
+  for (const auto& e : fs::directory_iterator(f16_dir()))
+    fs::create_symlink(e.path(), root / "aircraft/f16" / e.path().filename());
+  return root;
+}
+
+// Atmos_11's initial state (reset_Atmos_11.xml's layout) with the given attitude and local
+// velocity, both in the simulator's local frame.
+void write_reset(const fs::path& root, const Eigen::Vector3d& euler_deg,
+                 const Eigen::Vector3d& v_fps, double alt_ic_ft) {
+  std::ofstream o(root / "aircraft/f16/reset_trim.xml");
+  o.precision(17);
+  o << "<?xml version=\"1.0\"?>\n<initialize name=\"trim\" version=\"2.0\">\n"
+    << "  <position frame=\"ECEF\"> <latitude unit=\"DEG\" type=\"geodetic\"> 36.01916667 "
+       "</latitude>\n"
+    << "    <longitude unit=\"DEG\"> -75.67444444 </longitude>\n"
+    << "    <altitudeMSL unit=\"FT\"> " << alt_ic_ft << " </altitudeMSL> </position>\n"
+    << "  <orientation unit=\"DEG\" frame=\"LOCAL\"> <roll> " << euler_deg[0] << " </roll> <pitch> "
+    << euler_deg[1] << " </pitch> <yaw> " << euler_deg[2] << " </yaw> </orientation>\n"
+    << "  <velocity unit=\"FT/SEC\" frame=\"LOCAL\"> <x> " << v_fps[0] << " </x> <y> " << v_fps[1]
+    << " </y> <z> " << v_fps[2] << " </z> </velocity>\n"
+    << "  <attitude_rate unit=\"DEG/SEC\" frame=\"BODY\"> <x> 0 </x> <y> 0 </y> <z> 0 </z> "
+       "</attitude_rate>\n"
+    << "</initialize>\n";
+}
+
+// NESC states the case in the geodetic local frame (V_NED = (400, 400, 0), heading 45, pitch
+// theta); our local frame, like JSBSim's, is geocentric, tilted by delta = geodetic - geocentric
+// latitude (0.19 deg here) about east. Convert the attitude and the velocity.
+void write_reset_geodetic(const fs::path& root, double theta_deg, double delta_rad,
+                          double alt_ic_ft) {
+  const double d2r = std::numbers::pi / 180.0, c = std::cos(delta_rad), s = std::sin(delta_rad);
+  Eigen::Matrix3d gc_to_gd;  // components: v_gd = gc_to_gd * v_gc
+  gc_to_gd << c, 0, s, 0, 1, 0, -s, 0, c;
+  const double th = theta_deg * d2r, ps = 45.0 * d2r;
+  Eigen::Matrix3d gd_to_b;  // 3-2-1 with roll 0
+  gd_to_b << std::cos(th) * std::cos(ps), std::cos(th) * std::sin(ps), -std::sin(th),  //
+      -std::sin(ps), std::cos(ps), 0.0,                                                //
+      std::sin(th) * std::cos(ps), std::sin(th) * std::sin(ps), std::cos(th);
+  const Eigen::Matrix3d T = gd_to_b * gc_to_gd;
+  const Eigen::Vector3d euler(std::atan2(T(1, 2), T(2, 2)) / d2r, -std::asin(T(0, 2)) / d2r,
+                              std::atan2(T(0, 1), T(0, 0)) / d2r);
+  write_reset(root, euler, gc_to_gd.transpose() * Eigen::Vector3d(400.0, 400.0, 0.0), alt_ic_ft);
+}
+
+// Trim variables: pitch, and the control law's trimmed stick and throttle (F16_control.dml
+// passes them through as elevator = -25 long_trim deg, PLA = 100 throttle_trim %).
+struct Point {
+  double theta_deg, long_trim, throttle_trim;
+};
+struct Eval {
+  double r[3];                      // d2h/dt2, dV/dt [ft/s^2], dq/dt [rad/s^2] (geodetic h)
+  double fz_aero, h_ft, delta_rad;  // at t = 0; delta: geodetic - geocentric latitude
+  double keas;
+  double lqr_long, lqr_throttle;  // F16_control's switched LQR outputs (0 with the SAS off)
+};
+
+// Level, unaccelerated flight over the curved rotating Earth: the body accelerations are not
+// zero (the path curves with the Earth), so the residuals are the changes of altitude, airspeed
+// and pitch rate: vertical
+// acceleration d2h/dt2, dV/dt and dq/dt over the first 0.02 s.
+// Autopilot settings the trim runs with (F16_control's trimmed stick and throttle then absorb
+// its constant outputs, so the engaged autopilot starts in equilibrium).
+struct Autopilot {
+  bool on = false;
+  double keas_cmd = 0.0;
+};
+
+Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft, double delta_rad,
+                 const Autopilot& ap = {}) {
+  write_reset_geodetic(root, x.theta_deg, delta_rad, alt_ic_ft);
+  RunOptions o;
+  o.root = root;
+  o.aircraft = "f16";
+  o.initfile = "reset_trim";
+  o.outputs = false;
+  o.end_time = 10.0;
+  o.dt = 0.001;
+  o.properties = {{"fcs/f16/long-trim", x.long_trim}, {"fcs/f16/throttle-trim", x.throttle_trim}};
+  if (ap.on)
+    o.properties.insert(
+        o.properties.end(),
+        {{"fcs/f16/sas-on", 1.0}, {"fcs/f16/ap-on", 1.0}, {"fcs/f16/keas-cmd", ap.keas_cmd}});
+  Simulation sim = Simulation::load(o);
+  sim.run_ic();
+  const auto& p = sim.model().props;
+  auto get = [&](const char* n) { return sim.state().v[*p.find(n)]; };
+  const char* names[3] = {"position/h-sl-ft", "velocities/vt-fps", "velocities/q-rad_sec"};
+  double start[3];
+  for (int i = 0; i < 3; ++i) start[i] = get(names[i]);
+  Eval e{{},
+         get("forces/fbz-aero-lbs"),
+         get("position/h-sl-ft"),
+         (get("position/lat-geod-deg") - get("position/lat-gc-deg")) * std::numbers::pi / 180.0,
+         get("velocities/ve-kts"),
+         get("daveml/control/longLQRsw"),
+         get("daveml/control/throttleLQRsw")};
+  const double T = 0.02;  // 20 steps: the accelerations at t = 0, before any mode responds
+  for (int k = 0; k < 20; ++k) sim.step();
+  e.r[0] = 2.0 * (get(names[0]) - start[0]) / (T * T);
+  for (int i = 1; i < 3; ++i) e.r[i] = (get(names[i]) - start[i]) / T;
+  return e;
+}
+
+// Newton on (theta, elevator, throttle) for zero body accelerations, finite-difference Jacobian.
+// Stand-in until the trim module (branch trim) lands; then this becomes a TrimSpec.
+Point trim(const fs::path& root, double alt_ic_ft, double delta, const Autopilot& ap = {}) {
+  Point x{2.65, 0.1296, 0.139};
+  const double step[3] = {1e-4, 4e-6, 1e-5};
+  for (int it = 0; it < 8; ++it) {
+    const Eval e0 = evaluate_at(root, x, alt_ic_ft, delta, ap);
+    if (std::fabs(e0.r[0]) < 1e-6 && std::fabs(e0.r[1]) < 1e-6 && std::fabs(e0.r[2]) < 1e-8) break;
+    double J[3][3];
+    for (int k = 0; k < 3; ++k) {
+      Point xk = x;
+      (k == 0 ? xk.theta_deg : k == 1 ? xk.long_trim : xk.throttle_trim) += step[k];
+      const Eval ek = evaluate_at(root, xk, alt_ic_ft, delta, ap);
+      for (int i = 0; i < 3; ++i) J[i][k] = (ek.r[i] - e0.r[i]) / step[k];
+    }
+    // Cramer's rule for J dx = -r.
+    auto det3 = [](double a[3][3]) {
+      return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+             a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+             a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    const double d = det3(J);
+    double dx[3];
+    for (int k = 0; k < 3; ++k) {
+      double a[3][3];
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) a[i][j] = j == k ? -e0.r[i] : J[i][j];
+      dx[k] = det3(a) / d;
+    }
+    x.theta_deg += dx[0];
+    x.long_trim += dx[1];
+    x.throttle_trim += dx[2];
+  }
+  return x;
+}
+
+// North and east displacement [ft] from the first record, from geodetic latitude/longitude on
+// WGS-84 (meridian and prime-vertical radii at the start).
+Table track(const Table& t, const std::string& time_col) {
+  const double a = 20925646.32546, e2 = 6.69437999014e-3;
+  const auto& lat = t.column("latitude_deg");
+  const auto& lon = t.column("longitude_deg");
+  const double phi = lat[0] * std::numbers::pi / 180.0, s2 = std::sin(phi) * std::sin(phi);
+  const double rm = a * (1 - e2) / std::pow(1 - e2 * s2, 1.5), rn = a / std::sqrt(1 - e2 * s2);
+  Table out;
+  out.source = t.source + " (track)";
+  out.names = {time_col, "north_ft", "east_ft", "altitudeMsl_ft"};
+  out.columns = {t.column(time_col), {}, {}, t.column("altitudeMsl_ft")};
+  for (std::size_t i = 0; i < lat.size(); ++i) {
+    out.columns[1].push_back((lat[i] - lat[0]) * std::numbers::pi / 180.0 * rm);
+    out.columns[2].push_back((lon[i] - lon[0]) * std::numbers::pi / 180.0 * rn * std::cos(phi));
+  }
+  return out;
+}
+
+struct Trimmed {
+  Point x;
+  Eval at;  // the trimmed state at t = 0
+  Autopilot ap;
+};
+
+// Atmos_11's trim; leaves reset_trim.xml holding the trimmed initial state.
+Trimmed trim_atmos11(const fs::path& root, bool autopilot) {
+  // NESC altitude is height above the ellipsoid; correct the IC's altitudeMSL once so that
+  // position/h-sl-ft starts at exactly 10,013 ft.
+  const Eval first = evaluate_at(root, {2.6389, 0.1296, 0.139}, 10013.0, 0.0);
+  const double alt_ic = 10013.0 + (10013.0 - first.h_ft);
+  Point x = trim(root, alt_ic, first.delta_rad, {});
+  const Eval open_loop = evaluate_at(root, x, alt_ic, first.delta_rad);
+  if (!autopilot) return {x, open_loop, {}};
+  // Engaged, the SAS/autopilot adds its LQR outputs (functions of the state only, which is the
+  // same trimmed state) to the trimmed stick and throttle: take them out so the totals, and so
+  // the surfaces, stay those of the open-loop trim. The airspeed to hold is the trimmed one.
+  const Autopilot ap{true, open_loop.keas};
+  const Eval engaged = evaluate_at(root, x, alt_ic, first.delta_rad, ap);
+  x.long_trim -= engaged.lqr_long;
+  x.throttle_trim -= engaged.lqr_throttle;
+  return {x, evaluate_at(root, x, alt_ic, first.delta_rad, ap), ap};
+}
+
+std::string run_with_trim(const fs::path& root, const std::string& script, const Trimmed& t) {
+  std::ostringstream cmd;
+  cmd.precision(17);
+  cmd << sortie_exe().string() << " run --script=scripts/" << script << " --root='" << root.string()
+      << "' --initfile=reset_trim --property=fcs/f16/long-trim=" << t.x.long_trim
+      << " --property=fcs/f16/throttle-trim=" << t.x.throttle_trim;
+  if (t.ap.on) cmd << " --property=fcs/f16/keas-cmd=" << t.ap.keas_cmd;
+  return cmd.str();
+}
+
+// F16_inertia.dml through <mass_balance><daveml>: the package's mass properties, the CG 1.132 ft
+// (10% of the 11.32 ft MAC) ahead of the 35% MAC reference, and Ixz as a positive integral.
+TEST(NescF16, InertiaFromDaveml) {
+  const fs::path root = make_f16_root();
+  RunOptions o;
+  o.root = root;
+  o.aircraft = "f16";
+  o.initfile = "reset_Atmos_11";
+  o.outputs = false;
+  Simulation sim = Simulation::load(o);
+  sim.run_ic();
+  auto get = [&](const char* n) { return sim.state().v[*sim.model().props.find(n)]; };
+  EXPECT_NEAR(get("inertia/mass-slugs"), 637.1595, 1e-9);
+  EXPECT_NEAR(get("inertia/ixx-slugs_ft2"), 9496.0, 1e-9);
+  EXPECT_NEAR(get("inertia/iyy-slugs_ft2"), 55814.0, 1e-9);
+  EXPECT_NEAR(get("inertia/izz-slugs_ft2"), 63100.0, 1e-9);
+  EXPECT_NEAR(get("inertia/ixz-slugs_ft2"), 982.0, 1e-9);
+  EXPECT_NEAR(get("inertia/cg-x-in"), -0.1 * 11.32 * 12.0, 1e-9);
+  EXPECT_NEAR(get("inertia/cg-z-in"), 0.0, 1e-12);
+  fs::remove_all(root);
+}
+
+TEST(NescF16, Atmos11TrimAndOpenLoop) {
+  const fs::path root = make_f16_root();
+  const Trimmed t = trim_atmos11(root, false);
+  const Point& x = t.x;
+  const Eval& e = t.at;
+  EXPECT_NEAR(e.h_ft, 10013.0, 1e-3);
+  std::printf("Atmos_11 trim: theta %.5f deg, elevator %.4f deg, PLA %.4f %%, aero Fz %.2f lbf\n",
+              x.theta_deg, -25.0 * x.long_trim, 100.0 * x.throttle_trim, e.fz_aero);
+  // Issue tolerances: theta 2.6389 deg within 0.002 deg, aero Fz -20401.3 lbf within 1 lbf.
+  EXPECT_NEAR(x.theta_deg, 2.6389, 0.002)
+      << "trimmed stick " << x.long_trim << ", throttle " << x.throttle_trim;
+  EXPECT_NEAR(e.fz_aero, -20401.3, 1.0);
+  for (double r : e.r) EXPECT_LT(std::fabs(r), 1e-5) << "trim did not converge";
+  const std::string cmd = run_with_trim(root, "Atmos_11.xml", t);
+  const auto r = run_command(cmd, root);
+  ASSERT_EQ(r.exit_code, 0) << cmd << "\n" << r.output;
+  const Table out = read_csv(root / "Atmos_11.csv");
+  ASSERT_EQ(out.rows(), 1801u);
+  const Table ours = track(out, "Time");
+  const fs::path atmos = reference_dir() / "nasa/atmos/Atmos_11_TrimCheckSubsonicF16";
+  for (const char* sim : {"04", "05"}) {
+    const Table ref =
+        track(read_csv(atmos / ("Atmos_11_sim_" + std::string(sim) + ".csv")), "time");
+    // Issue tolerances: altitude within 2 ft, position within 10 ft of SIM 04/05 over 180 s.
+    for (auto [col, tol] :
+         {std::pair{"altitudeMsl_ft", 2.0}, {"north_ft", 10.0}, {"east_ft", 10.0}}) {
+      CompareOptions opt;
+      const Deviation d = compare_by_time(ours, col, ref, col, opt);
+      EXPECT_GT(d.compared, 1700u) << sim << " " << col;
+      std::printf("Atmos_11 vs SIM %s: max |%s error| %.3f ft (tolerance %.0f)\n", sim, col,
+                  d.max_abs, tol);
+      EXPECT_LE(d.max_abs, tol) << "SIM " << sim << " " << col << ": at t = " << d.time << " ours "
+                                << d.actual << ", reference " << d.expected;
+    }
+  }
+  if (!HasFailure()) fs::remove_all(root);
+}
+
+// NESC pitch, altitude and airspeed (from the Earth-relative velocity: no wind) of one table.
+Table longitudinal(const Table& t, const std::string& time_col) {
+  Table out;
+  out.source = t.source;
+  out.names = {time_col, "altitudeMsl_ft", "eulerAngle_deg_Pitch", "speed_ft_s"};
+  out.columns = {
+      t.column(time_col), t.column("altitudeMsl_ft"), t.column("eulerAngle_deg_Pitch"), {}};
+  const auto &vx = t.column("feVelocity_ft_s_X"), &vy = t.column("feVelocity_ft_s_Y"),
+             &vz = t.column("feVelocity_ft_s_Z");
+  for (std::size_t i = 0; i < vx.size(); ++i)
+    out.columns[3].push_back(std::sqrt(vx[i] * vx[i] + vy[i] * vy[i] + vz[i] * vz[i]));
+  return out;
+}
+
+// Atmos_13p1/13p2: at every output time in 0..20 s our altitude, pitch and airspeed lie within
+// the spread (min..max) of SIM 02, 04 and 05, widened on each side by `margin` times the widest
+// that spread gets over the run (the simulations' own disagreement sets the scale).
+void fly_autopilot_case(const std::string& id, const std::string& folder,
+                        const std::map<std::string, double>& margin) {
+  const fs::path root = make_f16_root();
+  const Trimmed t = trim_atmos11(root, true);  // with the autopilot engaged, as it flies
+  // Engaged, the control law reads the air data of the previous evaluation (systems run before
+  // the auxiliary stage), which leaves ~1e-3 of the open-loop trim's 1e-6 residuals.
+  for (double res : t.at.r)
+    EXPECT_LT(std::fabs(res), 2e-3) << "not in equilibrium with the autopilot on: " << res;
+  const std::string cmd = run_with_trim(root, id + ".xml", t);
+  const auto r = run_command(cmd, root);
+  ASSERT_EQ(r.exit_code, 0) << cmd << "\n" << r.output;
+  const Table ours = longitudinal(read_csv(root / (id + ".csv")), "Time");
+  ASSERT_EQ(ours.rows(), 201u);
+  std::vector<Table> refs;
+  for (const char* sim : {"02", "04", "05"})
+    refs.push_back(longitudinal(
+        read_csv(reference_dir() / "nasa/atmos" / folder / (id + "_sim_" + sim + ".csv")), "time"));
+  for (const auto& [col, m] : margin) {
+    double worst = 0.0, worst_t = 0.0, width = 0.0;
+    for (std::size_t i = 0; i < ours.rows(); ++i) {
+      const double time = ours.column("Time")[i], x = ours.column(col)[i];
+      double lo = HUGE_VAL, hi = -HUGE_VAL;
+      for (const auto& ref : refs) {
+        const auto y = interpolate(ref, "time", col, time, 1e-6);
+        ASSERT_TRUE(y) << ref.source << " does not cover t = " << time;
+        lo = std::min(lo, *y), hi = std::max(hi, *y);
+      }
+      const double outside = std::max(lo - x, x - hi);
+      if (outside > worst) worst = outside, worst_t = time;
+      width = std::max(width, hi - lo);
+    }
+    std::printf("%s %s: furthest outside the SIM 02/04/05 spread %.4f (max spread %.4f)\n",
+                id.c_str(), col.c_str(), worst, width);
+    EXPECT_LE(worst, m * width) << id << " " << col << " leaves the SIM 02/04/05 spread by "
+                                << worst << " at t = " << worst_t;
+  }
+  if (!::testing::Test::HasFailure()) fs::remove_all(root);
+}
+
+// Margin 2% of the widest spread: we measure up to 1% (0.003 ft/s of 0.30 ft/s on 13p1's
+// airspeed), from output sampling and the control law's one-evaluation lag on air data.
+constexpr double kSpreadMargin = 0.02;
+
+TEST(NescF16, Atmos13p1AltitudeChange) {
+  fly_autopilot_case("Atmos_13p1", "Atmos_13p1_SubsonicAltitudeChangeF16",
+                     {{"altitudeMsl_ft", kSpreadMargin},
+                      {"eulerAngle_deg_Pitch", kSpreadMargin},
+                      {"speed_ft_s", kSpreadMargin}});
+}
+
+TEST(NescF16, Atmos13p2AirspeedChange) {
+  fly_autopilot_case("Atmos_13p2", "Atmos_13p2_SubsonicAirspeedChangeF16",
+                     {{"altitudeMsl_ft", kSpreadMargin},
+                      {"eulerAngle_deg_Pitch", kSpreadMargin},
+                      {"speed_ft_s", kSpreadMargin}});
+}
+
+}  // namespace
+}  // namespace sortie::test
