@@ -5,4 +5,5 @@
 namespace sortie::cli {
 int run_command(const std::vector<std::string>& args);
 int catalog_command(const std::vector<std::string>& args);
+int report_command(const std::vector<std::string>& args);
 }  // namespace sortie::cli

@@ -15,6 +15,7 @@ void print_usage() {
                "commands:\n"
                "  run        run a JSBSim-format script or aircraft (JSBSim batch options)\n"
                "  catalog    list the properties of an aircraft\n"
+               "  report     write the HTML report of a campaign archive\n"
                "  --version  print version and the commit it was built from\n";
 }
 
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> rest(args.begin() + 1, args.end());
   if (cmd == "run") return sortie::cli::run_command(rest);
   if (cmd == "catalog") return sortie::cli::catalog_command(rest);
+  if (cmd == "report") return sortie::cli::report_command(rest);
   // JSBSim users type `sortie --script=...`: treat leading options as `run`.
   if (cmd.rfind("--", 0) == 0) return sortie::cli::run_command(args);
   std::cerr << "sortie: unknown command '" << cmd << "' (see sortie --help)\n";
