@@ -1,0 +1,28 @@
+<?xml version="1.0"?>
+<!--
+  Zenoah G-26A: single-cylinder air-cooled two-stroke (the G26 brush-cutter engine converted for
+  R/C aircraft), as fitted to the Giant Big Stik in the source material.
+
+  Sources and choices (ours; the published Big Stik data names the engine but gives no figures):
+  - displacement 25.4 cm^3 = 1.55 in^3 (Zenoah G26 designation; bore 34 mm, stroke 28 mm).
+  - power: JSBSim's own data tree models this engine (engine/Zenoah_G-26A.xml, as an electric
+    stand-in) with 2207 W = 2.96 hp; we keep that maximum power.
+  - 2 cycles (two-stroke), idle 2000 rpm and maximum 10000 rpm: the range R/C users quote for
+    the G26 on 16-18 in propellers.
+  - manifold pressure range: a carburetted, unthrottled-at-full engine; 8 to 29.9 inHg, as in
+    JSBSim's small piston files (minmp idle, maxmp ambient at sea level).
+  - bsfc 0.8 lb/hp/hr: typical of small carburetted two-strokes (about twice a four-stroke's).
+-->
+<piston_engine name="Zenoah G-26A">
+  <minmp unit="INHG">          8.0 </minmp>
+  <maxmp unit="INHG">         29.9 </maxmp>
+  <displacement unit="IN3">   1.55 </displacement>
+  <maxhp>                     2.96 </maxhp>
+  <cycles>                     2.0 </cycles>
+  <idlerpm>                 2000.0 </idlerpm>
+  <maxrpm>                 10000.0 </maxrpm>
+  <bsfc>                       0.8 </bsfc>
+  <maxthrottle>                1.0 </maxthrottle>
+  <minthrottle>                0.1 </minthrottle>
+  <sparkfaildrop>              0.1 </sparkfaildrop>
+</piston_engine>
