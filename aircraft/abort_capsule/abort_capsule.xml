@@ -19,7 +19,7 @@
       axial force CA(Mach) with the shape of ref. 2's data (subsonic 0.85, transonic peak 1.45
       near Mach 1.3, 1.3 hypersonic), normal force slope 0.3 /rad, static stability
       Cm_alpha = -0.2 /rad about the CG (reference length the diameter), pitch damping
-      Cm_q = -0.1. The CG is on the axis (no trim lift): the vehicle is ballistic.
+      Cm_q = -0.1; the axial force falls off as cos(alpha) cos(beta) (a stand-in past 30 deg). The CG is on the axis (no trim lift): the vehicle is ballistic.
       The transonic dynamic instability of blunt capsules is not modelled.
       Parachutes (ref. 1 sizes): two 16.5 ft conical-ribbon drogues, CdS 210 ft^2 together,
       opened at 24,000 ft descending; three 83.5 ft ring-sail mains, CdS 11,000 ft^2 together
@@ -52,6 +52,30 @@
     <property value="210.0"> systems/chutes/drogue-CdS-sqft </property>
     <property value="11000.0"> systems/chutes/main-CdS-sqft </property>
     <property value="1.0"> aero/dispersion/CA </property>
+    <channel name="canopy">
+      <fcs_function name="systems/chutes/force-lbs">
+        <function>
+          <product>
+            <property> aero/qbar-psf </property>
+            <sum>
+              <product>
+                <property> systems/chutes/drogue-CdS-sqft </property>
+                <property> systems/chutes/drogue-cmd </property>
+              </product>
+              <product>
+                <property> systems/chutes/main-CdS-sqft </property>
+                <property> systems/chutes/main-cmd </property>
+              </product>
+            </sum>
+          </product>
+        </function>
+      </fcs_function>
+      <fcs_function name="systems/chutes/inverse-speed">
+        <function>
+          <quotient> <value> 1.0 </value> <max> <property> velocities/vt-fps </property> <value> 10.0 </value> </max> </quotient>
+        </function>
+      </fcs_function>
+    </channel>
   </system>
 
   <!-- Riser attachment at the apex (x = 3.2 m); force along the relative wind, opposing it. -->
@@ -78,6 +102,32 @@
       <location unit="M"> <x> 3.2 </x> <y> 0.0 </y> <z> 0.0 </z> </location>
       <direction> <x> -1 </x> <y> 0 </y> <z> 0 </z> </direction>
     </force>
+    <!-- Riser and canopy pitch/yaw damping: a canopy on a riser of effective length L = 20 ft
+         crossing the air at q L adds a side force F q L / V at arm L, i.e. a damping moment
+         -F L^2 q / V (F the canopy force). Without it the blunt body's negative lift slope
+         (CN_alpha - CA < 0) pumps the pendulum swing under the canopy. -->
+    <moment name="canopy-damping-pitch" frame="BODY">
+      <function>
+        <product>
+          <value> -400.0 </value>
+          <property> systems/chutes/force-lbs </property>
+          <property> velocities/q-aero-rad_sec </property>
+          <property> systems/chutes/inverse-speed </property>
+        </product>
+      </function>
+      <direction> <x> 0 </x> <y> 1 </y> <z> 0 </z> </direction>
+    </moment>
+    <moment name="canopy-damping-yaw" frame="BODY">
+      <function>
+        <product>
+          <value> -400.0 </value>
+          <property> systems/chutes/force-lbs </property>
+          <property> velocities/r-aero-rad_sec </property>
+          <property> systems/chutes/inverse-speed </property>
+        </product>
+      </function>
+      <direction> <x> 0 </x> <y> 0 </y> <z> 1 </z> </direction>
+    </moment>
   </external_reactions>
 
   <aerodynamics>
@@ -87,6 +137,8 @@
           <property> aero/qbar-psf </property>
           <property> metrics/Sw-sqft </property>
           <property> aero/dispersion/CA </property>
+          <cos> <property> aero/alpha-rad </property> </cos>
+          <cos> <property> aero/beta-rad </property> </cos>
           <table>
             <independentVar lookup="row">velocities/mach</independentVar>
             <tableData>

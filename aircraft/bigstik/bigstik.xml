@@ -57,16 +57,19 @@
     </location>
   </metrics>
 
+  <!-- dispersion= is JSBSim's model-dispersion attribute (applied only when a campaign, or
+       JSBSim with JSBSIM_DISPERSE, asks): inertias 5% (1 sigma), weight 0.3 lb (fuel load and
+       build variation), CG 0.3 in (2% MAC) along x. -->
   <mass_balance>
-    <ixx unit="SLUG*FT2"> 0.3046 </ixx>
-    <iyy unit="SLUG*FT2"> 0.4752 </iyy>
-    <izz unit="SLUG*FT2"> 0.7036 </izz>
+    <ixx unit="SLUG*FT2" dispersion="0.0152" type="gaussian"> 0.3046 </ixx>
+    <iyy unit="SLUG*FT2" dispersion="0.0238" type="gaussian"> 0.4752 </iyy>
+    <izz unit="SLUG*FT2" dispersion="0.0352" type="gaussian"> 0.7036 </izz>
     <ixz unit="SLUG*FT2"> 0.0951 </ixz>
     <ixy unit="SLUG*FT2"> 0.0 </ixy>
     <iyz unit="SLUG*FT2"> 0.0 </iyz>
-    <emptywt unit="LBS"> 13.0 </emptywt>
+    <emptywt unit="LBS" dispersion="0.3" type="gaussian"> 13.0 </emptywt>
     <location name="CG" unit="IN">
-      <x> 14.4881 </x>
+      <x dispersion="0.3" type="gaussian"> 14.4881 </x>
       <y> 0.0 </y>
       <z> 0.0 </z>
     </location>

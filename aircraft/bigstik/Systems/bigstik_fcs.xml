@@ -40,10 +40,40 @@
     </actuator>
   </channel>
 
+  <!-- Wings leveller (ours), for studies that measure recovery: engaged by ap/roll-hold (0/1),
+       aileron command -0.4 phi - 0.05 p [rad, rad/s], limited to half stick. With the published
+       roll damping (roll-mode time constant 0.03 s at 98 ft/s) and aileron power this returns
+       the wings level with a time constant near 0.5 s. -->
+  <property value="0"> ap/roll-hold </property>
+  <channel name="Wings leveller">
+    <fcs_function name="ap/roll-hold-aileron-cmd">
+      <function>
+        <product>
+          <property> ap/roll-hold </property>
+          <sum>
+            <product> <value> -0.4 </value> <property> attitude/phi-rad </property> </product>
+            <product> <value> -0.05 </value> <property> velocities/p-rad_sec </property> </product>
+          </sum>
+        </product>
+      </function>
+      <clipto> <min> -0.5 </min> <max> 0.5 </max> </clipto>
+    </fcs_function>
+  </channel>
+
+  <!-- Roll angle turned through since release (body roll rate integrated), so a study can
+       report rolls past 180 deg, which attitude/phi-deg wraps. -->
+  <channel name="Instrumentation">
+    <integrator name="systems/roll-angle-integrated-rad">
+      <input> velocities/p-rad_sec </input>
+      <c1> 1.0 </c1>
+    </integrator>
+  </channel>
+
   <channel name="Roll">
     <summer name="fcs/roll-trim-sum">
       <input> fcs/aileron-cmd-norm </input>
       <input> fcs/roll-trim-cmd-norm </input>
+      <input> ap/roll-hold-aileron-cmd </input>
       <clipto> <min> -1 </min> <max> 1 </max> </clipto>
     </summer>
     <aerosurface_scale name="fcs/aileron-control">

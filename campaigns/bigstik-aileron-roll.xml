@@ -1,0 +1,79 @@
+<?xml version="1.0"?>
+<!--
+  Giant Big Stik aileron roll, dispersed (issue 6, study 1): the published open-loop validation
+  manoeuvre (trimmed flight, full aileron at 5 s, neutral at 6.5 s; script
+  campaigns/scripts/bigstik_aileron_roll.xml) over mass, inertia and CG (the dispersion=
+  attributes in aircraft/bigstik/bigstik.xml), aerodynamic coefficients (the factors of
+  Systems/bigstik_fcs.xml), initial speed and wind.
+  Run:     sortie campaign campaigns/bigstik-aileron-roll.xml
+  Report:  sortie report <archive>
+  Spreads (1 sigma, ours): coefficients 10% (roll damping and aileron power, the two that set
+  the roll rate, and lift, drag, pitch and weathercock stiffness), Cm0 0.01 absolute; speed
+  3 ft/s; wind 6.6 ft/s (2 m/s) per horizontal component, the calm-day wind R/C flight tests
+  are flown in.
+-->
+<campaign name="bigstik-aileron-roll">
+  <script root=".." file="campaigns/scripts/bigstik_aileron_roll.xml"/>
+  <runs> 200 </runs>
+  <seed> 20261216 </seed>
+  <sampler> lhs </sampler>
+  <time_limit unit="SEC"> 60 </time_limit>
+
+  <dispersions>
+    <dispersion name="Cl_p factor" property="aero/dispersion/Cl-p" distribution="normal" mean="1" sigma="0.1"/>
+    <dispersion name="Cl_da factor" property="aero/dispersion/Cl-da" distribution="normal" mean="1" sigma="0.1"/>
+    <dispersion name="CL factor" property="aero/dispersion/CL" distribution="normal" mean="1" sigma="0.05"/>
+    <dispersion name="CD factor" property="aero/dispersion/CD" distribution="normal" mean="1" sigma="0.1"/>
+    <dispersion name="Cm_alpha factor" property="aero/dispersion/Cm-alpha" distribution="normal" mean="1" sigma="0.1"/>
+    <dispersion name="Cn_beta factor" property="aero/dispersion/Cn-beta" distribution="normal" mean="1" sigma="0.1"/>
+    <dispersion name="Cm0" property="aero/bigstik/Cm0" distribution="normal" mean="0.15" sigma="0.01"/>
+    <dispersion name="initial speed" property="ic/vt-fps" unit="FT/SEC" distribution="normal" reference="offset" mean="0" sigma="3"/>
+    <dispersion name="wind north" property="atmosphere/wind-north-fps" unit="FT/SEC" distribution="normal" mean="0" sigma="6.6"/>
+    <dispersion name="wind east" property="atmosphere/wind-east-fps" unit="FT/SEC" distribution="normal" mean="0" sigma="6.6"/>
+  </dispersions>
+
+  <record rate="20">
+    <property> velocities/p-rad_sec </property>
+    <property> attitude/phi-deg </property>
+    <property> systems/roll-angle-integrated-rad </property>
+    <property> attitude/theta-deg </property>
+    <property> position/h-sl-ft </property>
+    <property> velocities/vt-fps </property>
+    <property> fcs/aileron-pos-rad </property>
+  </record>
+
+  <metrics>
+    <metric name="peak roll rate" unit="deg/s" kind="max">
+      <function> <product> <value> 57.29578 </value> <abs> <property> velocities/p-rad_sec </property> </abs> </product> </function>
+    </metric>
+    <metric name="peak roll angle" unit="deg" kind="max">
+      <function> <product> <value> 57.29578 </value> <abs> <property> systems/roll-angle-integrated-rad </property> </abs> </product> </function>
+    </metric>
+    <metric name="altitude loss" unit="ft" kind="max">
+      <function> <difference> <property> ic/h-sl-ft </property> <property> position/h-sl-ft </property> </difference> </function>
+    </metric>
+    <metric name="time wings level" unit="s" kind="time_of_event">
+      <event>
+        <test logic="AND">
+          simulation/sim-time-sec ge 6.5
+          attitude/phi-deg lt 5
+          attitude/phi-deg gt -5
+          velocities/p-rad_sec lt 0.1
+          velocities/p-rad_sec gt -0.1
+        </test>
+      </event>
+    </metric>
+  </metrics>
+
+  <criteria>
+    <criterion name="stays airborne" when="always">
+      <test> position/h-agl-ft gt 20 </test>
+    </criterion>
+    <criterion name="wings level at the end" when="end">
+      <test logic="AND">
+        attitude/phi-deg lt 10
+        attitude/phi-deg gt -10
+      </test>
+    </criterion>
+  </criteria>
+</campaign>

@@ -1,0 +1,26 @@
+<?xml version="1.0"?>
+<!--
+  Giant Big Stik open-loop aileron roll (issue 6, study 1): the published validation manoeuvre.
+  Trimmed straight and level at 98 ft/s, 500 ft (aircraft/bigstik/cruise_init.xml); ailerons
+  to full deflection (stick full right) at 5 s, back to neutral at 6.5 s; then the wings
+  leveller (ap/roll-hold, ours) brings the wings level so that the recovery can be timed.
+  Run alone:  sortie run --root=. --script=campaigns/scripts/bigstik_aileron_roll.xml
+-->
+<runscript name="bigstik aileron roll">
+  <use aircraft="bigstik" initialize="cruise_init"/>
+  <run start="0.0" end="15" dt="0.005">
+    <event name="trim">
+      <condition> simulation/sim-time-sec ge 0 </condition>
+      <set name="simulation/do_simple_trim" value="1"/>
+    </event>
+    <event name="full aileron">
+      <condition> simulation/sim-time-sec ge 5.0 </condition>
+      <set name="fcs/aileron-cmd-norm" value="1.0"/>
+    </event>
+    <event name="ailerons neutral">
+      <condition> simulation/sim-time-sec ge 6.5 </condition>
+      <set name="fcs/aileron-cmd-norm" value="0.0"/>
+      <set name="ap/roll-hold" value="1"/>
+    </event>
+  </run>
+</runscript>
