@@ -55,18 +55,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1  -9.00
-             2  -9.00
-             3 -10.58
-             4 -11.93
-             5 -14.85
-             6 -16.20
-             7 -17.78
-             8 -17.78
-             9 -16.20
-            10 -13.28
-            11 -10.35
-            12  -9.00
+             1  -9.000
+             2  -9.000
+             3 -10.575
+             4 -11.925
+             5 -14.850
+             6 -16.200
+             7 -17.775
+             8 -17.775
+             9 -16.200
+            10 -13.275
+            11 -10.350
+            12  -9.000
         </tableData> </table> </function>
       </set>
     </event>
@@ -78,18 +78,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1  -5.40
-             2  -5.40
-             3  -6.53
-             4  -6.98
-             5  -8.55
-             6  -9.00
-             7 -10.12
-             8 -10.12
-             9  -9.00
-            10  -7.42
-            11  -5.85
-            12  -5.40
+             1  -5.400
+             2  -5.400
+             3  -6.525
+             4  -6.975
+             5  -8.550
+             6  -9.000
+             7 -10.125
+             8 -10.125
+             9  -9.000
+            10  -7.425
+            11  -5.850
+            12  -5.400
         </tableData> </table> </function>
       </set>
     </event>
@@ -101,18 +101,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1  -1.80
-             2  -1.80
-             3  -2.48
-             4  -2.02
-             5  -2.25
-             6  -1.80
-             7  -2.48
-             8  -2.48
-             9  -1.80
-            10  -1.57
-            11  -1.35
-            12  -1.80
+             1  -1.800
+             2  -1.800
+             3  -2.475
+             4  -2.025
+             5  -2.250
+             6  -1.800
+             7  -2.475
+             8  -2.475
+             9  -1.800
+            10  -1.575
+            11  -1.350
+            12  -1.800
         </tableData> </table> </function>
       </set>
     </event>
@@ -124,18 +124,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1   1.80
-             2   1.80
-             3   1.57
-             4   2.93
-             5   4.05
-             6   5.40
-             7   5.17
-             8   5.17
-             9   5.40
-            10   4.28
-            11   3.15
-            12   1.80
+             1   1.800
+             2   1.800
+             3   1.575
+             4   2.925
+             5   4.050
+             6   5.400
+             7   5.175
+             8   5.175
+             9   5.400
+            10   4.275
+            11   3.150
+            12   1.800
         </tableData> </table> </function>
       </set>
     </event>
@@ -147,18 +147,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1   4.73
-             2   4.73
-             3   4.95
-             4   6.75
-             5   8.78
-             6  10.58
-             7  10.80
-             8  10.80
-             9  10.58
-            10   8.55
-            11   6.53
-            12   4.73
+             1   4.725
+             2   4.725
+             3   4.950
+             4   6.750
+             5   8.775
+             6  10.575
+             7  10.800
+             8  10.800
+             9  10.575
+            10   8.550
+            11   6.525
+            12   4.725
         </tableData> </table> </function>
       </set>
     </event>
@@ -170,18 +170,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1   6.98
-             2   6.98
-             3   7.65
-             4   9.45
-             5  11.93
-             6  13.72
-             7  14.40
-             8  14.40
-             9  13.72
-            10  11.25
-            11   8.78
-            12   6.98
+             1   6.975
+             2   6.975
+             3   7.650
+             4   9.450
+             5  11.925
+             6  13.725
+             7  14.400
+             8  14.400
+             9  13.725
+            10  11.250
+            11   8.775
+            12   6.975
         </tableData> </table> </function>
       </set>
     </event>
@@ -193,18 +193,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1   9.22
-             2   9.22
-             3  10.35
-             4  12.15
-             5  15.08
-             6  16.88
-             7  18.00
-             8  18.00
-             9  16.88
-            10  13.95
-            11  11.03
-            12   9.22
+             1   9.225
+             2   9.225
+             3  10.350
+             4  12.150
+             5  15.075
+             6  16.875
+             7  18.000
+             8  18.000
+             9  16.875
+            10  13.950
+            11  11.025
+            12   9.225
         </tableData> </table> </function>
       </set>
     </event>
@@ -216,18 +216,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1  11.47
-             2  11.47
-             3  13.05
-             4  14.85
-             5  18.23
-             6  20.03
-             7  21.60
-             8  21.60
-             9  20.03
-            10  16.65
-            11  13.28
-            12  11.47
+             1  11.475
+             2  11.475
+             3  13.050
+             4  14.850
+             5  18.225
+             6  20.025
+             7  21.600
+             8  21.600
+             9  20.025
+            10  16.650
+            11  13.275
+            12  11.475
         </tableData> </table> </function>
       </set>
     </event>
@@ -239,18 +239,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1  12.60
-             2  12.60
-             3  14.40
-             4  16.20
-             5  19.57
-             6  21.38
-             7  23.18
-             8  23.18
-             9  21.38
-            10  18.00
-            11  14.62
-            12  12.83
+             1  12.600
+             2  12.600
+             3  14.400
+             4  16.200
+             5  19.575
+             6  21.375
+             7  23.175
+             8  23.175
+             9  21.375
+            10  18.000
+            11  14.625
+            12  12.825
         </tableData> </table> </function>
       </set>
     </event>
@@ -262,18 +262,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1  12.60
-             2  12.60
-             3  14.40
-             4  16.20
-             5  19.12
-             6  20.93
-             7  22.73
-             8  22.73
-             9  20.93
-            10  18.00
-            11  15.08
-            12  13.28
+             1  12.600
+             2  12.600
+             3  14.400
+             4  16.200
+             5  19.125
+             6  20.925
+             7  22.725
+             8  22.725
+             9  20.925
+            10  18.000
+            11  15.075
+            12  13.275
         </tableData> </table> </function>
       </set>
     </event>
@@ -285,18 +285,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1  12.60
-             2  12.60
-             3  14.40
-             4  16.20
-             5  18.68
-             6  20.48
-             7  22.28
-             8  22.28
-             9  20.48
-            10  18.00
-            11  15.53
-            12  13.72
+             1  12.600
+             2  12.600
+             3  14.400
+             4  16.200
+             5  18.675
+             6  20.475
+             7  22.275
+             8  22.275
+             9  20.475
+            10  18.000
+            11  15.525
+            12  13.725
         </tableData> </table> </function>
       </set>
     </event>
@@ -308,18 +308,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1  12.60
-             2  12.60
-             3  14.40
-             4  16.20
-             5  18.23
-             6  20.03
-             7  21.82
-             8  21.82
-             9  20.03
-            10  18.00
-            11  15.97
-            12  14.18
+             1  12.600
+             2  12.600
+             3  14.400
+             4  16.200
+             5  18.225
+             6  20.025
+             7  21.825
+             8  21.825
+             9  20.025
+            10  18.000
+            11  15.975
+            12  14.175
         </tableData> </table> </function>
       </set>
     </event>
@@ -331,18 +331,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1  12.38
-             2  12.38
-             3  14.18
-             4  15.97
-             5  18.00
-             6  20.03
-             7  21.82
-             8  21.82
-             9  20.03
-            10  18.00
-            11  15.97
-            12  14.18
+             1  12.375
+             2  12.375
+             3  14.175
+             4  15.975
+             5  18.000
+             6  20.025
+             7  21.825
+             8  21.825
+             9  20.025
+            10  18.000
+            11  15.975
+            12  14.175
         </tableData> </table> </function>
       </set>
     </event>
@@ -354,18 +354,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1  11.93
-             2  11.93
-             3  13.72
-             4  15.53
-             5  18.00
-             6  20.48
-             7  22.28
-             8  22.28
-             9  20.48
-            10  18.00
-            11  15.53
-            12  13.72
+             1  11.925
+             2  11.925
+             3  13.725
+             4  15.525
+             5  18.000
+             6  20.475
+             7  22.275
+             8  22.275
+             9  20.475
+            10  18.000
+            11  15.525
+            12  13.725
         </tableData> </table> </function>
       </set>
     </event>
@@ -377,18 +377,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1  11.47
-             2  11.47
-             3  13.28
-             4  15.08
-             5  18.00
-             6  20.93
-             7  22.73
-             8  22.73
-             9  20.93
-            10  18.00
-            11  15.08
-            12  13.28
+             1  11.475
+             2  11.475
+             3  13.275
+             4  15.075
+             5  18.000
+             6  20.925
+             7  22.725
+             8  22.725
+             9  20.925
+            10  18.000
+            11  15.075
+            12  13.275
         </tableData> </table> </function>
       </set>
     </event>
@@ -400,18 +400,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1  11.03
-             2  11.03
-             3  12.83
-             4  14.62
-             5  18.00
-             6  21.38
-             7  23.18
-             8  23.18
-             9  21.38
-            10  18.00
-            11  14.62
-            12  12.83
+             1  11.025
+             2  11.025
+             3  12.825
+             4  14.625
+             5  18.000
+             6  21.375
+             7  23.175
+             8  23.175
+             9  21.375
+            10  18.000
+            11  14.625
+            12  12.825
         </tableData> </table> </function>
       </set>
     </event>
@@ -423,18 +423,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1   9.68
-             2   9.90
-             3  11.93
-             4  14.18
-             5  18.00
-             6  21.60
-             7  23.40
-             8  23.40
-             9  21.60
-            10  17.78
-            11  13.72
-            12  11.47
+             1   9.675
+             2   9.900
+             3  11.925
+             4  14.175
+             5  18.000
+             6  21.600
+             7  23.400
+             8  23.400
+             9  21.600
+            10  17.775
+            11  13.725
+            12  11.475
         </tableData> </table> </function>
       </set>
     </event>
@@ -446,18 +446,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1   7.42
-             2   8.10
-             3  10.58
-             4  13.72
-             5  18.00
-             6  21.60
-             7  23.40
-             8  23.40
-             9  21.60
-            10  17.32
-            11  12.38
-            12   9.22
+             1   7.425
+             2   8.100
+             3  10.575
+             4  13.725
+             5  18.000
+             6  21.600
+             7  23.400
+             8  23.400
+             9  21.600
+            10  17.325
+            11  12.375
+            12   9.225
         </tableData> </table> </function>
       </set>
     </event>
@@ -469,18 +469,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1   5.17
-             2   6.30
-             3   9.22
-             4  13.28
-             5  18.00
-             6  21.60
-             7  23.40
-             8  23.40
-             9  21.60
-            10  16.88
-            11  11.03
-            12   6.98
+             1   5.175
+             2   6.300
+             3   9.225
+             4  13.275
+             5  18.000
+             6  21.600
+             7  23.400
+             8  23.400
+             9  21.600
+            10  16.875
+            11  11.025
+            12   6.975
         </tableData> </table> </function>
       </set>
     </event>
@@ -492,18 +492,18 @@
       </condition>
       <set name="atmosphere/delta-T">
         <function> <table> <independentVar> study/month </independentVar> <tableData>
-             1   2.93
-             2   4.50
-             3   7.88
-             4  12.83
-             5  18.00
-             6  21.60
-             7  23.40
-             8  23.40
-             9  21.60
-            10  16.43
-            11   9.68
-            12   4.73
+             1   2.925
+             2   4.500
+             3   7.875
+             4  12.825
+             5  18.000
+             6  21.600
+             7  23.400
+             8  23.400
+             9  21.600
+            10  16.425
+            11   9.675
+            12   4.725
         </tableData> </table> </function>
       </set>
     </event>
