@@ -4,7 +4,7 @@
   Trimmed straight and level at 98 ft/s, 500 ft (aircraft/bigstik/cruise_init.xml); ailerons
   to full deflection (stick full right) at 5 s, back to neutral at 6.5 s; then the wings
   leveller (ap/roll-hold, ours) brings the wings level so that the recovery can be timed.
-  Run alone:  sortie run --root=. --script=campaigns/scripts/bigstik_aileron_roll.xml
+  Run alone (from the repository root): sortie run, root ".", script this file.
 -->
 <runscript name="bigstik aileron roll">
   <use aircraft="bigstik" initialize="cruise_init"/>

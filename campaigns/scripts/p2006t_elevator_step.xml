@@ -3,7 +3,7 @@
   Tecnam P2006T elevator step (issue 6, study 2a), the published script: trim in cruise
   (aircraft/p2006t/cruise_init.xml, 145 KTAS at 7000 ft), then the elevator command ramps to
   -0.2 from 0.05 s (time constant 0.5 s) and back to -0.02 at 10.2 s.
-  Run alone:  sortie run --root=. --script=campaigns/scripts/p2006t_elevator_step.xml
+  Run alone (from the repository root): sortie run, root ".", script this file.
 -->
 <runscript name="p2006t elevator step">
   <use aircraft="p2006t" initialize="cruise_init"/>
