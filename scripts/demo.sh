@@ -1,16 +1,21 @@
 #!/usr/bin/env bash
-# The main job, until campaigns exist (issue 5): set up, build, and fly the bundled NASA
-# check-case decks (TM-2015-218675 Atmos_01..09) with `sortie run`, writing CSVs to out/demo/.
+# The main job: set up, build the sortie executable, fly the bundled Giant Big Stik aileron-roll
+# study (campaigns/bigstik-aileron-roll.xml: 200 dispersed runs) into an HDF5 archive, write its
+# report, and print where both are. Output goes to out/demo/ (override: SORTIE_DEMO_OUT).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-bash scripts/build.sh >/dev/null
-out="$PWD/out/demo"
+# Only the executable: the demo must finish in a few minutes on a fresh 2-core machine.
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+ninja -C build sortie >/dev/null
+out="${SORTIE_DEMO_OUT:-$PWD/out/demo}"
 mkdir -p "$out"
-deck="$PWD/tests/acceptance/nasa"
-for s in "$deck"/scripts/Atmos_*.xml; do
-  name=$(basename "$s" .xml)
-  mkdir -p "$out/$name"
-  ./build/cli/sortie run --root="$deck" --script="scripts/$name.xml" --output-dir="$out/$name"
-done
-echo "demo: outputs in $out (one folder per NASA case)"
+archive="$out/bigstik-aileron-roll.h5"
+rm -f "$archive"
+start=$(date +%s)
+./build/cli/sortie campaign campaigns/bigstik-aileron-roll.xml --output "$archive"
+./build/cli/sortie report "$archive"
+echo
+echo "demo: Big Stik aileron-roll campaign flown in $(( $(date +%s) - start )) s"
+echo "demo: archive  $archive"
+echo "demo: report   $out/bigstik-aileron-roll-report/index.html"
