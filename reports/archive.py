@@ -74,6 +74,7 @@ class Archive:
             body = strings(ds)
             size = sum(len(b.encode("utf-8")) for b in body)
             rows.append({"name": key, "path": text(ds.attrs.get("path", key)),
+                         "role": text(ds.attrs.get("role", "")),
                          "sha256": text(ds.attrs.get("sha256", "")), "bytes": size})
         return rows
 
@@ -112,7 +113,11 @@ class Archive:
         return status, messages[:n], seed, wall
 
     def channels(self):
-        return strings(self.f.get("/timeseries/names"))
+        """Channel names, without the leading "time" the campaign writes for column 0."""
+        names = strings(self.f.get("/timeseries/names"))
+        if names and names[0].strip().lower() in ("time", "t", "simulation/sim-time-sec"):
+            names = names[1:]
+        return names
 
     def series(self):
         """{run index: [frames x (1+channels)]} for every run_NNNNNN dataset present."""

@@ -72,8 +72,8 @@ def traceability(rep):
     inputs = rep.a.inputs()
     if inputs:
         rep.doc.para("Input files stored in the archive:")
-        rep.doc.table(["path", "sha256", "bytes"], [[i["path"], i["sha256"], i["bytes"]] for i in inputs],
-                      mono=True)
+        rep.doc.table(["path", "role", "sha256", "bytes"],
+                      [[i["path"], i["role"], i["sha256"], i["bytes"]] for i in inputs], mono=True)
     else:
         rep.doc.note("No input files recorded in /inputs.")
     camp = rep.a.attrs("/campaign")

@@ -35,6 +35,7 @@ with h5py.File(path, "w") as f:
         p.attrs[k] = "value-of-" + k
     d = f.create_dataset("inputs/file_000", data="<campaign/>", dtype=s)
     d.attrs["path"] = "campaigns/synthetic.xml"
+    d.attrs["role"] = "campaign"
     d.attrs["sha256"] = "ab" * 32
     f.create_dataset("campaign/definition", data="<campaign name='synthetic'/>", dtype=s)
     f["campaign"].attrs.update(dict(name="synthetic", seed=42, runs=n, sampler="lhs"))
@@ -65,7 +66,7 @@ with h5py.File(path, "w") as f:
     f.create_dataset("metrics/names", data=["peak_p", "alt_loss", "t_recover", "impact_latitude",
                                             "impact_longitude"], dtype=s)
     f.create_dataset("metrics/units", data=["deg/s", "ft", "s", "deg", "deg"], dtype=s)
-    f.create_dataset("timeseries/names", data=["velocities/p-rad_sec", "attitude/phi-rad",
+    f.create_dataset("timeseries/names", data=["time", "velocities/p-rad_sec", "attitude/phi-rad",
                                                "position/h-sl-ft"], dtype=s)
     for r in range(30):
         tt = np.arange(0, 10.0 if r != 25 else 3.2, 0.05)
@@ -173,8 +174,14 @@ TEST(Report, FullArchiveHasEveryFigureEmbedded) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   fs::path outdir = dir / "full-report";  // the default: <archive name>-report beside it
   ASSERT_TRUE(fs::is_regular_file(outdir / "index.html")) << r.output;
-  std::set<std::string> want = {"status.png", "sensitivity.png", "scatter.png", "footprint.png",
-                                "eigenvalues.png"};
+  // Channel names follow /timeseries/names after its leading "time" column.
+  std::set<std::string> want = {"status.png",
+                                "sensitivity.png",
+                                "scatter.png",
+                                "footprint.png",
+                                "eigenvalues.png",
+                                "envelope_00_velocities_p-rad_sec.png",
+                                "envelope_02_position_h-sl-ft.png"};
   for (int c = 0; c < 3; ++c)
     EXPECT_EQ(std::count_if(fs::directory_iterator(outdir), {},
                             [&](auto& e) {
@@ -191,7 +198,7 @@ TEST(Report, FullArchiveHasEveryFigureEmbedded) {
               1);
   std::set<std::string> have = pngs_in(outdir);
   for (const auto& w : want) EXPECT_TRUE(have.count(w)) << w << " missing";
-  EXPECT_EQ(have.size(), want.size() + 3 + 5);
+  EXPECT_EQ(have.size(), want.size() + 1 + 5);  // + envelope_01 and the 5 metrics
   for (const auto& name : have) expect_valid_png(outdir / name);
   expect_self_contained(outdir);
   std::string page = slurp(outdir / "index.html");
