@@ -137,7 +137,12 @@ def metrics(rep):
     rows = [[n, units[j]] + [stats.summary(values[:, j])["n"]] + fmt_summary(stats.summary(values[:, j]))
             for j, n in enumerate(names)]
     rep.doc.table(["metric", "unit", "n", "mean", "std", "min", "5%", "50%", "95%", "max"], rows)
+    empty = [n for j, n in enumerate(names) if not np.isfinite(values[:, j]).any()]
+    if empty:
+        rep.doc.note("No run produced a value for: " + ", ".join(empty) + ".")
     for j, name in enumerate(names):
+        if name in empty:
+            continue
         path = figures.metric(values[:, j], ok, name, units[j], rep.outdir, j)
         rep.doc.figure(path, f"{name}: histogram and empirical CDF")
 
