@@ -204,6 +204,9 @@ def sensitivities(rep):
     for i in range(len(snames)):
         for j in range(len(mnames)):
             rho[i, j], count[i, j] = stats.spearman(sv[:rows, i], mv[:rows, j])
+    if not np.isfinite(rho).any():
+        rep.doc.note("No dispersion-metric pair has three runs with finite values.")
+        return
     ranking = rank_pairs(rho, count, snames, mnames)
     rep.doc.para("Spearman rank correlation of each dispersion with each metric over runs where both are "
                  "finite; * marks |rho| above 1.96/sqrt(n-1) (about 5% significance).")
