@@ -228,12 +228,17 @@ def rank_pairs(rho, count, snames, mnames):
 def strongest(rep, rho, rows):
     sv, snames, sunits, _ = rep.samples
     mv, mnames, munits, _ = rep.metrics
-    flat = [(abs(rho[i, j]), i, j) for i in range(rho.shape[0]) for j in range(rho.shape[1])
-            if np.isfinite(rho[i, j])]
-    flat.sort(reverse=True)
+    # The strongest dispersion of each metric first, then the strongest remaining pairs.
+    flat = sorted(((abs(rho[i, j]), i, j) for i in range(rho.shape[0]) for j in range(rho.shape[1])
+                   if np.isfinite(rho[i, j])), reverse=True)
+    best = {}
+    for r, i, j in flat:
+        best.setdefault(j, (r, i, j))
+    chosen = sorted(best.values(), reverse=True)
+    chosen += [x for x in flat if x not in chosen]
     ok = rep.ok_mask(rows)
     pairs = []
-    for _, i, j in flat[:MAX_SCATTER]:
+    for _, i, j in chosen[:MAX_SCATTER]:
         x, y = sv[:rows, i], mv[:rows, j]
         fin = np.isfinite(x) & np.isfinite(y)
         pairs.append((x[fin], y[fin], figures.label(snames[i], sunits[i]), figures.label(mnames[j], munits[j]),
