@@ -11,12 +11,19 @@
     the G26 on 16-18 in propellers.
   - manifold pressure range: a carburetted, unthrottled-at-full engine; 8 to 29.9 inHg, as in
     JSBSim's small piston files (minmp idle, maxmp ambient at sea level).
+  - bore, stroke and cylinders must be given: JSBSim's piston model otherwise takes a 4-cylinder
+    aero engine's (5.125 x 4.375 in), whose piston speed and friction would swamp a 25 cm^3
+    engine at 10000 rpm. Compression ratio 7.5: usual for small two-strokes (ours).
   - bsfc 0.8 lb/hp/hr: typical of small carburetted two-strokes (about twice a four-stroke's).
 -->
 <piston_engine name="Zenoah G-26A">
   <minmp unit="INHG">          8.0 </minmp>
   <maxmp unit="INHG">         29.9 </maxmp>
   <displacement unit="IN3">   1.55 </displacement>
+  <bore unit="IN">            1.34 </bore>
+  <stroke unit="IN">          1.10 </stroke>
+  <cylinders>                  1 </cylinders>
+  <compression-ratio>          7.5 </compression-ratio>
   <maxhp>                     2.96 </maxhp>
   <cycles>                     2.0 </cycles>
   <idlerpm>                 2000.0 </idlerpm>
