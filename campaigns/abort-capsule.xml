@@ -4,6 +4,7 @@
   atmosphere, winds and axial force dispersed; descent under drogues and mains to impact
   (campaigns/scripts/abort_capsule.xml). The report draws the impact footprint with its 95%
   ellipse from the impact latitude/longitude metrics.
+  Means are the nominal release (aircraft/abort_capsule/release_init.xml), written out.
   Spreads (ours): release altitude 2,000 ft, speed 40 ft/s, flight-path angle 4 deg, heading
   3 deg (an abort anywhere in a short window of the ascent); month uniform over the year;
   wind 20 ft/s per horizontal component (a uniform wind through the descent; a range wind
@@ -17,13 +18,13 @@
   <time_limit unit="SEC"> 120 </time_limit>
 
   <dispersions>
-    <dispersion name="release altitude" property="ic/h-sl-ft" unit="FT" distribution="normal" reference="offset" mean="0" sigma="2000"/>
-    <dispersion name="release speed" property="ic/vt-fps" unit="FT/SEC" distribution="normal" reference="offset" mean="0" sigma="40"/>
-    <dispersion name="flight-path angle" property="ic/gamma-deg" unit="DEG" distribution="normal" reference="offset" mean="0" sigma="4"/>
-    <dispersion name="heading" property="ic/psi-true-deg" unit="DEG" distribution="normal" reference="offset" mean="0" sigma="3"/>
+    <dispersion name="release altitude" property="ic/h-sl-ft" unit="FT" distribution="normal" mean="30000" sigma="2000"/>
+    <dispersion name="release speed" property="ic/vt-fps" unit="FT/SEC" distribution="normal" mean="850" sigma="40"/>
+    <dispersion name="flight-path angle" property="ic/gamma-deg" unit="DEG" distribution="normal" mean="35" sigma="4"/>
+    <dispersion name="heading" property="ic/psi-true-deg" unit="DEG" distribution="normal" mean="90" sigma="3"/>
     <dispersion name="month" property="study/month" distribution="discrete" values="1 2 3 4 5 6 7 8 9 10 11 12"/>
-    <dispersion name="wind north" property="atmosphere/wind-north-fps" unit="FT/SEC" distribution="normal" mean="0" sigma="20"/>
-    <dispersion name="wind east" property="atmosphere/wind-east-fps" unit="FT/SEC" distribution="normal" mean="0" sigma="20"/>
+    <dispersion name="wind north" property="study/wind-north-fps" unit="FT/SEC" distribution="normal" mean="0" sigma="20"/>
+    <dispersion name="wind east" property="study/wind-east-fps" unit="FT/SEC" distribution="normal" mean="0" sigma="20"/>
     <dispersion name="CA factor" property="aero/dispersion/CA" distribution="normal" mean="1" sigma="0.05"/>
   </dispersions>
 

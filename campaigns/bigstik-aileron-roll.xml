@@ -27,9 +27,9 @@
     <dispersion name="Cm_alpha factor" property="aero/dispersion/Cm-alpha" distribution="normal" mean="1" sigma="0.1"/>
     <dispersion name="Cn_beta factor" property="aero/dispersion/Cn-beta" distribution="normal" mean="1" sigma="0.1"/>
     <dispersion name="Cm0" property="aero/bigstik/Cm0" distribution="normal" mean="0.15" sigma="0.01"/>
-    <dispersion name="initial speed" property="ic/vt-fps" unit="FT/SEC" distribution="normal" reference="offset" mean="0" sigma="3"/>
-    <dispersion name="wind north" property="atmosphere/wind-north-fps" unit="FT/SEC" distribution="normal" mean="0" sigma="6.6"/>
-    <dispersion name="wind east" property="atmosphere/wind-east-fps" unit="FT/SEC" distribution="normal" mean="0" sigma="6.6"/>
+    <dispersion name="initial speed" property="ic/vt-fps" unit="FT/SEC" distribution="normal" mean="98" sigma="3"/>
+    <dispersion name="wind north" property="study/wind-north-fps" unit="FT/SEC" distribution="normal" mean="0" sigma="6.6"/>
+    <dispersion name="wind east" property="study/wind-east-fps" unit="FT/SEC" distribution="normal" mean="0" sigma="6.6"/>
   </dispersions>
 
   <record rate="20">

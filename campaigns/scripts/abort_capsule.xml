@@ -25,6 +25,16 @@
   <use aircraft="abort_capsule" initialize="release_init"/>
   <run start="0.0" end="900" dt="0.01">
     <property value="7"> study/month </property>
+    <!-- Wind (constant, through the whole descent), written to the atmosphere at release:
+         a value given to atmosphere/wind-* before the initial conditions is reset by them. -->
+    <property value="0"> study/wind-north-fps </property>
+    <property value="0"> study/wind-east-fps </property>
+
+    <event name="wind">
+      <condition> simulation/sim-time-sec ge 0 </condition>
+      <set name="atmosphere/wind-north-fps"> <function> <p> study/wind-north-fps </p> </function> </set>
+      <set name="atmosphere/wind-east-fps"> <function> <p> study/wind-east-fps </p> </function> </set>
+    </event>
 
     <event name="reference atmosphere at release">
       <condition> simulation/sim-time-sec ge 0 </condition>

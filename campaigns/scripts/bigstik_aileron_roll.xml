@@ -9,8 +9,14 @@
 <runscript name="bigstik aileron roll">
   <use aircraft="bigstik" initialize="cruise_init"/>
   <run start="0.0" end="15" dt="0.005">
+    <!-- Wind, written to the atmosphere before the trim (a value given to atmosphere/wind-*
+         before the initial conditions is reset by them). -->
+    <property value="0"> study/wind-north-fps </property>
+    <property value="0"> study/wind-east-fps </property>
     <event name="trim">
       <condition> simulation/sim-time-sec ge 0 </condition>
+      <set name="atmosphere/wind-north-fps"> <function> <p> study/wind-north-fps </p> </function> </set>
+      <set name="atmosphere/wind-east-fps"> <function> <p> study/wind-east-fps </p> </function> </set>
       <set name="simulation/do_simple_trim" value="1"/>
     </event>
     <event name="full aileron">
