@@ -50,7 +50,7 @@
       <function> <product> <value> 57.29578 </value> <abs> <property> systems/roll-angle-integrated-rad </property> </abs> </product> </function>
     </metric>
     <metric name="altitude loss" unit="ft" kind="max">
-      <function> <difference> <property> ic/h-sl-ft </property> <property> position/h-sl-ft </property> </difference> </function>
+      <function> <difference> <property> study/h0-ft </property> <property> position/h-sl-ft </property> </difference> </function>
     </metric>
     <metric name="time wings level" unit="s" kind="time_of_event">
       <event>

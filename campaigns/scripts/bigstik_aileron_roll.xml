@@ -13,11 +13,16 @@
          before the initial conditions is reset by them). -->
     <property value="0"> study/wind-north-fps </property>
     <property value="0"> study/wind-east-fps </property>
+    <property value="0"> study/h0-ft </property>
     <event name="trim">
       <condition> simulation/sim-time-sec ge 0 </condition>
       <set name="atmosphere/wind-north-fps"> <function> <p> study/wind-north-fps </p> </function> </set>
       <set name="atmosphere/wind-east-fps"> <function> <p> study/wind-east-fps </p> </function> </set>
       <set name="simulation/do_simple_trim" value="1"/>
+    </event>
+    <event name="start altitude">
+      <condition> simulation/sim-time-sec ge 0 </condition>
+      <set name="study/h0-ft"> <function> <p> position/h-sl-ft </p> </function> </set>
     </event>
     <event name="full aileron">
       <condition> simulation/sim-time-sec ge 5.0 </condition>
