@@ -8,6 +8,7 @@
 #include "libfdm/sim/environment_stage.h"
 #include "libfdm/sim/frames.h"
 #include "libfdm/sim/stages.h"
+#include "libfdm/sim/winds.h"
 
 namespace sortie {
 
@@ -112,7 +113,7 @@ void auxiliary(const Model& m, const Frames& f, State& s, Frames& out) {
   }
   const Vector3d wind = get3(v, k.total_wind_north, k.total_wind_east, k.total_wind_down);
   const Vector3d aero_uvw = f.uvw - f.Tl2b * wind;
-  set3(v, k.p_aero, k.q_aero, k.r_aero, f.pqr);
+  set3(v, k.p_aero, k.q_aero, k.r_aero, f.pqr - get3(v, k.p_turb, k.q_turb, k.r_turb));
   set3(v, k.u_aero, k.v_aero, k.w_aero, aero_uvw);
   // Accelerations of the previous evaluation, as JSBSim's auxiliary sees them.
   const Vector3d uvw_dot = get3(v, k.udot, k.vdot, k.wdot);
@@ -383,7 +384,7 @@ void evaluate(const Model& m, State& s, Discrete mode) {
   const Vector3d g_ecef = gravitation_ecef(f.r_ecef, m.planet, gmodel);
   v[k.gravity] = g_ecef.norm();
   run_atmosphere(m, s);
-  run_winds(m, s);
+  run_winds(m, f, s, mode);
   run_functions(m.system_functions, s);
   run_systems(m, s, mode);
   Matrix3d J;

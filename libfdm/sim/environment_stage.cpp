@@ -42,19 +42,6 @@ void run_atmosphere(const Model& m, State& s) {
   s.vapor_mass_fraction = a.vapor_mass_fraction;
 }
 
-void run_winds(const Model& m, State& s) {
-  const CoreSlots& k = m.s;
-  auto& v = s.v;
-  v[k.total_wind_north] = v[k.wind_north];
-  v[k.total_wind_east] = v[k.wind_east];
-  v[k.total_wind_down] = v[k.wind_down];
-  v[k.wind_mag] = std::sqrt(v[k.wind_north] * v[k.wind_north] + v[k.wind_east] * v[k.wind_east] +
-                            v[k.wind_down] * v[k.wind_down]);
-  v[k.psiw] = (v[k.wind_north] != 0.0 || v[k.wind_east] != 0.0)
-                  ? std::atan2(v[k.wind_east], v[k.wind_north])
-                  : 0.0;
-}
-
 void publish_airspeeds(double mach, double p_psf, double t_r, double qbar, const CoreSlots& k,
                        std::vector<double>& v) {
   const AirData d = air_data(mach, qbar, p_psf, t_r);

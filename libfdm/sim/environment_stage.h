@@ -1,6 +1,6 @@
 #pragma once
 // The environment stages of evaluate(): atmosphere (US 1976 with JSBSim's bias, graded
-// delta-T and sea-level pressure inputs) and winds, reading and writing their properties.
+// delta-T and sea-level pressure inputs), reading and writing its properties (winds: winds.h).
 #include <vector>
 
 #include "libfdm/sim/model.h"
@@ -9,7 +9,6 @@
 namespace sortie {
 
 void run_atmosphere(const Model& m, State& s);
-void run_winds(const Model& m, State& s);
 // Calibrated/equivalent airspeeds, total pressure and temperature from Mach and qbar.
 void publish_airspeeds(double mach, double p_psf, double t_r, double qbar, const CoreSlots& k,
                        std::vector<double>& v);

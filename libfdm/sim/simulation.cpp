@@ -8,6 +8,7 @@
 #include "libfdm/sim/frames.h"
 #include "libfdm/sim/load.h"
 #include "libfdm/sim/propagate.h"
+#include "libfdm/sim/winds.h"
 
 namespace sortie {
 
@@ -164,6 +165,7 @@ void Simulation::run_ic() {
 void Simulation::reset(int mode) {
   if (mode & 1)
     for (auto& w : writers_) w.start_new_file();
+  reset_winds(*model_, state_);
   if (script_) {
     ScriptHooks hooks;
     state_.t = reset_script(*script_, script_state_, state_.v.data(), hooks);

@@ -140,6 +140,29 @@ namespace sortie {
   X(total_wind_north, "atmosphere/total-wind-north-fps", kRead)                    \
   X(total_wind_east, "atmosphere/total-wind-east-fps", kRead)                      \
   X(total_wind_down, "atmosphere/total-wind-down-fps", kRead)                      \
+  X(gust_north, "atmosphere/gust-north-fps", kReadWrite)                           \
+  X(gust_east, "atmosphere/gust-east-fps", kReadWrite)                             \
+  X(gust_down, "atmosphere/gust-down-fps", kReadWrite)                             \
+  X(turb_north, "atmosphere/turb-north-fps", kReadWrite)                           \
+  X(turb_east, "atmosphere/turb-east-fps", kReadWrite)                             \
+  X(turb_down, "atmosphere/turb-down-fps", kReadWrite)                             \
+  X(turb_type, "atmosphere/turb-type", kReadWrite)                                 \
+  X(turb_rate, "atmosphere/turb-rate", kReadWrite)                                 \
+  X(turb_gain, "atmosphere/turb-gain", kReadWrite)                                 \
+  X(turb_rhythmicity, "atmosphere/turb-rhythmicity", kReadWrite)                   \
+  X(milspec_w20, "atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps", kReadWrite) \
+  X(milspec_severity, "atmosphere/turbulence/milspec/severity", kReadWrite)        \
+  X(atm_randomseed, "atmosphere/randomseed", kReadWrite)                           \
+  X(gust_startup, "atmosphere/cosine-gust/startup-duration-sec", kWrite)           \
+  X(gust_steady, "atmosphere/cosine-gust/steady-duration-sec", kWrite)             \
+  X(gust_end, "atmosphere/cosine-gust/end-duration-sec", kWrite)                   \
+  X(gust_magnitude, "atmosphere/cosine-gust/magnitude-ft_sec", kWrite)             \
+  X(gust_frame, "atmosphere/cosine-gust/frame", kWrite)                            \
+  X(gust_x, "atmosphere/cosine-gust/X-velocity-ft_sec", kWrite)                    \
+  X(gust_y, "atmosphere/cosine-gust/Y-velocity-ft_sec", kWrite)                    \
+  X(gust_z, "atmosphere/cosine-gust/Z-velocity-ft_sec", kWrite)                    \
+  X(gust_start, "atmosphere/cosine-gust/start", kWrite)                            \
+  X(updownburst_cells, "atmosphere/updownburst/number-of-cells", kWrite)           \
   /* aero */                                                                       \
   X(alpha, "aero/alpha-rad", kRead)                                                \
   X(beta, "aero/beta-rad", kRead)                                                  \
