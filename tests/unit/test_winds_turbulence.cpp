@@ -325,3 +325,39 @@ TEST(WindsTurbulence, RotationalTurbulenceIsInBodyAxes) {
 
 }  // namespace
 }  // namespace sortie
+
+namespace sortie {
+namespace {
+
+// Culp's model with rhythmicity 1 has no spikes: a vertical sine of 40 ft/s * gain at
+// turb-rate Hz (above three spans of height), and JSBSim's 1 ft/s "yaw" east component.
+TEST(WindsTurbulence, CulpWithoutSpikesIsItsSineAndClampsItsInputs) {
+  Model m;
+  m.s = define_core_properties(m.props);
+  State s;
+  s.v = m.props.initial_values();
+  s.dt = 0.01;
+  Frames f;
+  f.Tl2b.setIdentity();
+  f.Tb2l.setIdentity();
+  const CoreSlots& k = m.s;
+  auto& v = s.v;
+  v[k.turb_type] = 2.0;
+  v[k.turb_gain] = 1.5;  // clamped to 1
+  v[k.turb_rate] = 2.0;
+  v[k.turb_rhythmicity] = 1.0;
+  v[k.h_agl] = 1000.0;
+  v[k.bw] = 35.0;
+  for (int i = 0; i < 300; ++i) {
+    const double t = i * 0.01;
+    v[k.sim_time] = t;
+    run_winds(m, f, s, Discrete::kAdvance);
+    ASSERT_NEAR(v[k.total_wind_down], 40.0 * std::sin(t * 2.0 * 6.283185307), 1e-12);
+    ASSERT_NEAR(v[k.total_wind_north], 0.0, 1e-15);
+    ASSERT_NEAR(v[k.total_wind_east], 1.0, 1e-15);
+  }
+  EXPECT_EQ(v[k.turb_gain], 1.0);
+}
+
+}  // namespace
+}  // namespace sortie
