@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "libfdm/sim/fcs_properties.h"
 #include "libfdm/sim/load_parts.h"
 
 namespace sortie {
@@ -48,6 +49,7 @@ Model compile_model(const AircraftSource& src, const LoadPaths& paths,
   m.name = src.root.attr_or("name", src.folder.filename().string());
   m.aircraft_file = src.file;
   m.s = define_core_properties(m.props);
+  define_fcs_properties(m);
   m.planet = default_planet();
   ModelCompiler mc{m, paths, src.folder, {m.props, {}, {}}, out_directives, {}};
   mc.compile_document(src.root);

@@ -1,20 +1,10 @@
-#include <cctype>
-
+#include "libfdm/sim/fcs_load.h"
 #include "libfdm/sim/load_parts.h"
 
 namespace sortie {
 
-namespace {
-
-std::string component_property(const std::string& name) {
-  if (name.find('/') != std::string::npos) return name;
-  std::string out = "fcs/";
-  for (char c : name) out.push_back(c == ' ' ? '-' : static_cast<char>(std::tolower(c)));
-  return out;
-}
-
-}  // namespace
-
+// JSBSim's FGFCS::Load: interface <property> declarations, <function>s, then each <channel>
+// with its optional execute= on/off property and execrate=.
 void ModelCompiler::systems(const Element& el) {
   declare_properties(el);
   for (const auto& c : el.children) {
@@ -24,35 +14,18 @@ void ModelCompiler::systems(const Element& el) {
       continue;
     }
     if (c.name != "channel") c.fail("unknown element <" + c.name + "> in <" + el.name + ">");
+    FcsChannel ch;
+    ch.name = c.attr_or("name", "");
+    if (const std::string* exe = c.attr("execute")) ch.execute = m.props.reference(*exe, c.loc);
+    if (c.has_attr("execrate")) ch.rate = std::max(1, static_cast<int>(c.attr_number("execrate")));
+    ch.first = static_cast<std::uint32_t>(m.systems.components.size());
+    FcsLoader loader{m, fc, ch.rate};
     for (const auto& comp : c.children) {
       if (comp.name == "property" || comp.name == "documentation") continue;
-      if (comp.name != "fcs_function")
-        comp.fail("flight-control component <" + comp.name +
-                  "> is not supported yet; refusing to fly this model without it");
-      FcsFunction f;
-      f.name = comp.attr_or("name", "");
-      if (f.name.empty()) comp.fail("<fcs_function> needs a name");
-      f.out = m.props.define(component_property(f.name), kReadWrite, 0.0, comp.loc);
-      const Element* fn = comp.child("function");
-      if (!fn) comp.fail("<fcs_function> needs a <function>");
-      f.expr = fc.compile(*fn);
-      for (const Element* o : comp.children_named("output"))
-        f.outputs.push_back(m.props.reference(o->trimmed_text(), o->loc));
-      if (const Element* clip = comp.child("clipto")) {
-        const Element* lo = clip->child("min");
-        const Element* hi = clip->child("max");
-        if (!lo || !hi) clip->fail("<clipto> needs <min> and <max>");
-        f.clip = true;
-        double x;
-        f.clip_min = parse_double(lo->text, x)
-                         ? Expr::constant(x)
-                         : Expr::property(m.props.reference(lo->trimmed_text(), lo->loc));
-        f.clip_max = parse_double(hi->text, x)
-                         ? Expr::constant(x)
-                         : Expr::property(m.props.reference(hi->trimmed_text(), hi->loc));
-      }
-      m.systems.fcs.push_back(std::move(f));
+      m.systems.components.push_back(loader.compile(comp));
     }
+    ch.count = static_cast<std::uint32_t>(m.systems.components.size()) - ch.first;
+    m.systems.channels.push_back(std::move(ch));
   }
 }
 

@@ -5,6 +5,7 @@
 #include "libfdm/model/airspeed.h"
 #include "libfdm/model/geodesy.h"
 #include "libfdm/sim/dynamics.h"
+#include "libfdm/sim/fcs_run.h"
 #include "libfdm/sim/frames.h"
 #include "libfdm/sim/load.h"
 #include "libfdm/sim/propagate.h"
@@ -125,6 +126,7 @@ Simulation Simulation::load(const RunOptions& o) {
   s.v = m.props.initial_values();
   s.dt = o.dt ? *o.dt : (sim.script_ && sim.script_->dt > 0.0 ? sim.script_->dt : 1.0 / 120.0);
   s.v[m.s.sim_dt] = s.dt;
+  init_systems(m, s);
   sim.ic_env_ = make_ic_environment(m.planet);
   sim.ic_ = InitialConditions::at_rest(m.planet);
   if (!init.empty()) {
@@ -164,6 +166,7 @@ void Simulation::run_ic() {
 void Simulation::reset(int mode) {
   if (mode & 1)
     for (auto& w : writers_) w.start_new_file();
+  reset_systems(*model_, state_);
   if (script_) {
     ScriptHooks hooks;
     state_.t = reset_script(*script_, script_state_, state_.v.data(), hooks);

@@ -1,26 +1,171 @@
 #pragma once
-// Flight control, autopilot and <system> components: the compiled part (SystemsModel, in Model)
-// and what they change during a run (SystemsState, in State).
+// Flight control, autopilot and <system> components (JSBSim's FGFCS and its FGFCSComponent
+// family): the compiled part (SystemsModel, in Model) and what they change during a run
+// (SystemsState, in State).
+//
+// Every component is one FcsComponent; which fields matter depends on `kind`. The run state of
+// all components lives in SystemsState::x at each component's offset `xs` (filter histories,
+// integrals, actuator memories, delay buffers), so copying State resets them exactly.
+#include <cstdint>
+#include <string>
 #include <vector>
 
 #include "libfdm/model/function.h"
+#include "libfdm/model/random.h"
 
 namespace sortie {
 
-// A <flight_control>/<system> fcs_function component (the only component built so far).
-struct FcsFunction {
+// A number or a property with an optional "-" sign (JSBSim's FGParameterValue/FGPropertyValue).
+struct FcsValue {
+  PropId id = kNoProp;  // kNoProp: the constant `value`
+  double sign = 1.0;
+  double value = 0.0;
+  double get(const double* v) const { return id == kNoProp ? value : sign * v[id]; }
+  bool is_constant() const { return id == kNoProp; }
+};
+
+// A property a component writes. JSBSim ties some FCS properties in linked groups (writing
+// fcs/elevator-pos-rad also sets -deg and mag-...-rad); `twin` and `mag` carry those links.
+struct FcsTarget {
+  PropId id = kNoProp;
+  PropId twin = kNoProp;  // the other angle form, written as value * twin_scale
+  double twin_scale = 1.0;
+  PropId mag = kNoProp;  // |value * mag_scale| (the radian magnitude)
+  double mag_scale = 1.0;
+};
+
+enum class FcsKind : std::uint8_t {
+  kSummer,
+  kPureGain,
+  kScheduledGain,
+  kAeroScale,
+  kSwitch,
+  kKinematic,
+  kDeadband,
+  kFunction,
+  kPid,
+  kLag,
+  kLeadLag,
+  kWashout,
+  kSecondOrder,
+  kActuator,
+  kSensor,
+  kAccelerometer,
+  kGyro,
+  kMagnetometer,
+  kAngle,
+  kWaypointHeading,
+  kWaypointDistance,
+  kDistributor,
+  kLinearActuator,
+};
+
+enum class PidIntegrator : std::uint8_t { kNone, kRect, kTrap, kAb2, kAb3 };
+
+struct FcsSwitchTest {
+  bool is_default = false;
+  Condition condition;
+  FcsValue value;
+};
+
+// <distributor> case: when the test passes (or always for type="inclusive" cases without a
+// test), each property gets its value.
+struct FcsDistributorCase {
+  bool has_test = false;
+  Condition condition;
+  std::vector<PropId> props;
+  std::vector<FcsValue> values;
+};
+
+struct FcsComponent {
+  FcsKind kind = FcsKind::kSummer;
   std::string name;
-  PropId out = kNoProp;         // the component's own property
-  std::vector<PropId> outputs;  // <output> targets
-  Expr expr;
-  Expr clip_min, clip_max;
-  bool clip = false;
+  SourceLoc loc;
+  int rate = 1;   // the channel's execrate
+  double dt = 0;  // [s] the channel's dt (sim dt * rate), set by init_systems
+  // JSBSim's OutputNodes: the <output>s in order, then the component's own property.
+  std::vector<FcsTarget> outputs;
+  std::vector<FcsValue> inputs;
+  bool clip = false, cyclic = false;
+  FcsValue clip_min, clip_max;
+  // <delay>: frames (or seconds when delay_is_time, converted by init_systems).
+  double delay_time = 0.0;
+  bool delay_is_time = false;
+  int delay = 0;
+  std::uint32_t xs = 0;  // offset of this component's run state in SystemsState::x
+
+  // Parameters; which ones are used depends on kind.
+  double bias = 0.0;
+  double gain_num = 1.0;  // deadband <gain>, sensor <gain> (0 = none)
+  FcsValue gain{kNoProp, 1.0, 1.0};
+  FcsValue c[7];         // filter c1..c6 (index 1..6); pid kp ki kd in c[0..2]
+  bool dynamic = false;  // a filter coefficient is a property
+  Expr expr;             // fcs_function, scheduled gain table
+  double in_min = -1.0, in_max = 1.0, out_min = 0.0, out_max = 0.0;  // aerosurface_scale
+  bool zero_centered = true;
+  std::vector<FcsSwitchTest> tests;
+  std::vector<double> detents, times;  // kinematic
+  bool scale = true;
+  // pid
+  PidIntegrator integrator = PidIntegrator::kNone;
+  bool standard = false;
+  FcsValue pvdot, trigger;
+  bool has_pvdot = false, has_trigger = false;
+  PropId init_value = kNoProp;  // .../initial-integrator-value (write-only; NaN when unset)
+  // actuator
+  double deadband_width = 0.0, hysteresis_width = 0.0;
+  bool has_lag = false, has_rate_incr = false, has_rate_decr = false;
+  FcsValue lag, rate_incr, rate_decr;
+  PropId fail_zero = kNoProp, fail_hardover = kNoProp, fail_stuck = kNoProp;
+  PropId saturated = kNoProp;
+  // sensor
+  double sensor_lag = 0.0, noise = 0.0, drift_rate = 0.0;
+  bool noise_percent = true, noise_gaussian = false;
+  int bits = 0;
+  double q_min = 0.0, q_max = 0.0, granularity = 0.0;
+  PropId quantized = kNoProp;
+  PropId fail_low = kNoProp, fail_high = kNoProp;  // fail_stuck shared with the actuator
+  PropId random_seed = kNoProp;
+  std::uint32_t rng = 0;  // index into SystemsState::rng
+  // angle / waypoint
+  FcsValue a1, a2, a3, a4;  // source/target angle, or target lat/lon, source lat/lon
+  double u1 = 1.0, u2 = 1.0, u3 = 1.0, u4 = 1.0;
+  double out_scale = 1.0;
+  // distributor
+  bool exclusive = true;
+  std::vector<FcsDistributorCase> cases;
+};
+
+struct FcsChannel {
+  std::string name;
+  PropId execute = kNoProp;  // on/off property (execute=)
+  int rate = 1;
+  std::uint32_t first = 0, count = 0;  // components [first, first+count)
+};
+
+// FGFCS's own per-engine controls (fcs/throttle-cmd-norm[n] ...).
+struct EngineControls {
+  PropId throttle_cmd, throttle_pos, mixture_cmd, mixture_pos;
+  PropId advance_cmd, advance_pos, feather_cmd, feather_pos;
 };
 
 struct SystemsModel {
-  std::vector<FcsFunction> fcs;  // in execution order
+  std::vector<FcsComponent> components;  // all channels' components, in execution order
+  std::vector<FcsChannel> channels;
+  std::vector<EngineControls> engines;
+  std::uint32_t state_size = 0;  // doubles in SystemsState::x
+  std::uint32_t sensor_count = 0;
+  PropId channel_dt = kNoProp;
+  std::vector<PropId> reset_props;  // FGFCS::InitModel zeroes these (commands, positions)
+  // Planet ellipsoid for waypoint components [ft].
+  double semimajor = 0.0, semiminor = 0.0;
 };
 
-struct SystemsState {};
+struct SystemsState {
+  std::vector<double> x;          // component states (see FcsComponent::xs)
+  std::vector<int> exec_count;    // per channel: JSBSim's ExecFrameCountSinceLastRun
+  std::vector<RngStream> rng;     // per noisy sensor
+  std::vector<double> seed_seen;  // per sensor: the randomseed property value last keyed
+};
 
 }  // namespace sortie

@@ -1,0 +1,198 @@
+#include "libfdm/sim/fcs_run.h"
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+
+namespace sortie {
+
+namespace {
+
+double constrain(double lo, double x, double hi) { return x < lo ? lo : (x > hi ? hi : x); }
+
+bool equal_to_roundoff(double a, double b) {
+  return std::fabs(a - b) <= 2.0 * DBL_EPSILON * std::max(std::fabs(a), std::fabs(b));
+}
+
+double gain_output(const FcsComponent& c, const double* v, double in) {
+  const double g = c.gain.get(v);
+  if (c.kind == FcsKind::kPureGain) return g * in;
+  if (c.kind == FcsKind::kScheduledGain) {
+    RngStream unused;
+    return g * c.expr.eval(v, unused) * in;
+  }
+  double out;
+  if (c.zero_centered) {
+    if (in == 0.0)
+      out = 0.0;
+    else if (in > 0)
+      out = (in / c.in_max) * c.out_max;
+    else
+      out = (in / c.in_min) * c.out_min;
+  } else {
+    out = c.out_min + ((in - c.in_min) / (c.in_max - c.in_min)) * (c.out_max - c.out_min);
+  }
+  return out * g;
+}
+
+double switch_output(const FcsComponent& c, const double* v) {
+  double default_output = 0.0;
+  for (const auto& t : c.tests) {
+    if (t.is_default)
+      default_output = t.value.get(v);
+    else if (t.condition.eval(v))
+      return t.value.get(v);
+  }
+  return default_output;
+}
+
+// FGKinemat: move the output towards the input through the detents at their rates.
+double kinematic_output(const FcsComponent& c, const FcsFrame& f) {
+  const double* v = f.v;
+  const auto& det = c.detents;
+  const std::size_t n = det.size();
+  double in = c.inputs[0].get(v);
+  if (c.scale) in *= det.back();
+  double out = v[c.outputs[0].id];
+  in = constrain(det.front(), in, det.back());
+  if (f.trim()) return in;
+  if (f.hold()) return out;
+  double dt0 = c.dt;
+  while (dt0 > 0.0 && !equal_to_roundoff(in, out)) {
+    std::size_t ind = 1;
+    while (ind < n - 1 && (in < out ? det[ind] < out : det[ind] <= out)) ++ind;
+    if (c.times[ind] <= 0.0) return in;
+    const double rate = (det[ind] - det[ind - 1]) / c.times[ind];
+    const double this_in = constrain(det[ind - 1], in, det[ind]);
+    double this_dt = std::fabs((this_in - out) / rate);
+    if (dt0 < this_dt) {
+      this_dt = dt0;
+      out += out < in ? this_dt * rate : -this_dt * rate;
+    } else {
+      out = this_in;
+    }
+    dt0 -= this_dt;
+  }
+  return out;
+}
+
+double deadband_output(const FcsComponent& c, const double* v) {
+  const double in = c.inputs[0].get(v);
+  const double half = 0.5 * c.c[0].get(v);
+  if (in < -half) return (in + half) * c.gain_num;
+  if (in > half) return (in - half) * c.gain_num;
+  return 0.0;
+}
+
+double stateless_output(const FcsComponent& c, FcsFrame& f) {
+  const double* v = f.v;
+  switch (c.kind) {
+    case FcsKind::kSummer: {
+      double out = 0.0;
+      for (const auto& in : c.inputs) out += in.get(v);
+      return out + c.bias;
+    }
+    case FcsKind::kPureGain:
+    case FcsKind::kScheduledGain:
+    case FcsKind::kAeroScale:
+      return gain_output(c, v, c.inputs[0].get(v));
+    case FcsKind::kSwitch: {
+      const double out = switch_output(c, v);
+      return c.delay ? fcs_delay(c, f, out) : out;
+    }
+    case FcsKind::kKinematic:
+      return kinematic_output(c, f);
+    case FcsKind::kDeadband:
+      return deadband_output(c, v);
+    case FcsKind::kFunction: {
+      double out = c.expr.eval(v, *f.rng);
+      if (!c.inputs.empty()) out *= c.inputs[0].get(v);
+      return out;
+    }
+    case FcsKind::kAngle:
+      return angle_output(c, v);
+    case FcsKind::kWaypointHeading:
+    case FcsKind::kWaypointDistance:
+      return waypoint_output(c, *f.sm, v);
+    default:
+      return 0.0;
+  }
+}
+
+}  // namespace
+
+std::uint32_t fcs_state_size(FcsKind kind) {
+  switch (kind) {
+    case FcsKind::kPid:
+      return 3;
+    case FcsKind::kLag:
+    case FcsKind::kLeadLag:
+    case FcsKind::kWashout:
+    case FcsKind::kSecondOrder:
+    case FcsKind::kActuator:
+      return 6;
+    case FcsKind::kSensor:
+    case FcsKind::kAccelerometer:
+    case FcsKind::kGyro:
+    case FcsKind::kMagnetometer:
+      return 5;
+    default:
+      return 0;
+  }
+}
+
+double fcs_delay(const FcsComponent& c, FcsFrame& f, double out) {
+  double* samples = f.buf + 1;
+  const int n = c.delay;
+  if (f.trim()) {
+    std::fill(samples, samples + n, out);
+    return out;
+  }
+  auto index = static_cast<int>(f.buf[0]);
+  if (f.hold()) return n == 1 ? out : samples[(index + 1) % n];
+  samples[index] = out;
+  index = index == n - 1 ? 0 : index + 1;
+  f.buf[0] = index;
+  return samples[index];
+}
+
+double fcs_clip(const FcsComponent& c, const double* v, double out) {
+  if (!c.clip) return out;
+  const double lo = c.clip_min.get(v), hi = c.clip_max.get(v);
+  const double range = hi - lo;
+  if (range < 0.0) return out;  // JSBSim ignores (and reports) a max below the min
+  if (c.cyclic && range != 0.0) {
+    double r = std::fmod(out - lo, range) + lo;
+    if (r < lo) r += range;
+    return r;
+  }
+  return constrain(lo, out, hi);
+}
+
+void fcs_set_output(const FcsComponent& c, double* v, double out) {
+  for (const auto& t : c.outputs) {
+    v[t.id] = out;
+    if (t.twin != kNoProp) v[t.twin] = out * t.twin_scale;
+    if (t.mag != kNoProp) v[t.mag] = std::fabs(out * t.mag_scale);
+  }
+}
+
+void run_component(const FcsComponent& c, FcsFrame& f) {
+  switch (c.kind) {
+    case FcsKind::kLag:
+    case FcsKind::kLeadLag:
+    case FcsKind::kWashout:
+    case FcsKind::kSecondOrder:
+      return run_filter(c, f);
+    case FcsKind::kPid:
+      return run_pid(c, f);
+    case FcsKind::kActuator:
+      return run_actuator(c, f);
+    case FcsKind::kSensor:
+      return run_sensor(c, f);
+    default:
+      fcs_set_output(c, f.v, fcs_clip(c, f.v, stateless_output(c, f)));
+  }
+}
+
+}  // namespace sortie

@@ -1,0 +1,48 @@
+#pragma once
+// Running one FCS component (JSBSim's FGFCSComponent::Run and its subclasses). Shared by
+// systems_run.cpp (the channel loop) and the unit tests.
+#include "libfdm/sim/model.h"
+#include "libfdm/sim/stage.h"
+#include "libfdm/sim/state.h"
+
+namespace sortie {
+
+// What one component's run sees. In kHold, `x` points at a scratch copy of the component's
+// state and `rng` at a copy of its stream, so nothing the run does is kept.
+struct FcsFrame {
+  double* v = nullptr;    // property values
+  double* x = nullptr;    // the component's fixed state
+  double* buf = nullptr;  // delay: buf[0] = index, buf[1..delay] = samples (kept in kHold)
+  Discrete mode = Discrete::kAdvance;
+  RngStream* rng = nullptr;
+  const SystemsModel* sm = nullptr;
+  bool trim() const { return mode == Discrete::kSteady; }
+  bool hold() const { return mode == Discrete::kHold; }
+};
+
+// Doubles of fixed run state a component of this kind keeps (before its delay buffer).
+std::uint32_t fcs_state_size(FcsKind kind);
+
+void run_component(const FcsComponent& c, FcsFrame& f);
+
+// Pieces every component uses, in JSBSim's order: Delay(), Clip(), SetOutput().
+double fcs_delay(const FcsComponent& c, FcsFrame& f, double out);
+double fcs_clip(const FcsComponent& c, const double* v, double out);
+void fcs_set_output(const FcsComponent& c, double* v, double out);
+
+// The stateful kinds (fcs_run_dynamic.cpp).
+void run_filter(const FcsComponent& c, FcsFrame& f);
+void run_pid(const FcsComponent& c, FcsFrame& f);
+void run_actuator(const FcsComponent& c, FcsFrame& f);
+void run_sensor(const FcsComponent& c, FcsFrame& f);
+double angle_output(const FcsComponent& c, const double* v);
+double waypoint_output(const FcsComponent& c, const SystemsModel& sm, const double* v);
+
+// Set up SystemsState (and each component's dt and delay length) for a run with frame time
+// `s.dt`; called once after loading, before the first evaluation.
+void init_systems(Model& m, State& s);
+// JSBSim's FGFCS::InitModel on a reset: commands and surface positions to zero, every
+// component's past states cleared, channels run on their next execution.
+void reset_systems(const Model& m, State& s);
+
+}  // namespace sortie
