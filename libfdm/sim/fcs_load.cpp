@@ -86,7 +86,9 @@ FcsTarget FcsLoader::target(const std::string& name, const SourceLoc& where) con
 
 void FcsLoader::common(const Element& el, FcsComponent& c) const {
   c.name = el.attr_or("name", "");
-  if (c.name.empty()) el.fail("<" + el.name + "> needs a name= attribute");
+  // A component without a name (JSBSim accepts one) only writes its <output>s.
+  if (c.name.empty() && el.children_named("output").empty())
+    el.fail("<" + el.name + "> needs a name= attribute or an <output>");
   c.loc = el.loc;
   c.rate = rate;
   for (const Element* in : el.children_named("input")) c.inputs.push_back(value(*in));
@@ -247,7 +249,7 @@ FcsComponent FcsLoader::compile(const Element& el) {
       break;
   }
   // JSBSim binds the component's own property after its <output>s.
-  c.outputs.push_back(target(property_name(c.name), el.loc));
+  if (!c.name.empty()) c.outputs.push_back(target(property_name(c.name), el.loc));
   return c;
 }
 

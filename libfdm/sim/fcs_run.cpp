@@ -130,6 +130,7 @@ std::uint32_t fcs_state_size(FcsKind kind) {
     case FcsKind::kWashout:
     case FcsKind::kSecondOrder:
     case FcsKind::kActuator:
+    case FcsKind::kLinearActuator:
       return 6;
     case FcsKind::kSensor:
     case FcsKind::kAccelerometer:
@@ -189,7 +190,15 @@ void run_component(const FcsComponent& c, FcsFrame& f) {
     case FcsKind::kActuator:
       return run_actuator(c, f);
     case FcsKind::kSensor:
-      return run_sensor(c, f);
+      return run_sensor(c, f, c.inputs[0].get(f.v));
+    case FcsKind::kAccelerometer:
+    case FcsKind::kGyro:
+    case FcsKind::kMagnetometer:
+      return run_sensor(c, f, inertial_sensor_input(c, f));
+    case FcsKind::kDistributor:
+      return run_distributor(c, f);
+    case FcsKind::kLinearActuator:
+      return run_linear_actuator(c, f);
     default:
       fcs_set_output(c, f.v, fcs_clip(c, f.v, stateless_output(c, f)));
   }

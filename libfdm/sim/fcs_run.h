@@ -16,6 +16,8 @@ struct FcsFrame {
   Discrete mode = Discrete::kAdvance;
   RngStream* rng = nullptr;
   const SystemsModel* sm = nullptr;
+  const Model* m = nullptr;   // for the inertial sensors (slots, planet)
+  const State* st = nullptr;  // body rates and their derivative (inertial sensors)
   bool trim() const { return mode == Discrete::kSteady; }
   bool hold() const { return mode == Discrete::kHold; }
 };
@@ -34,7 +36,10 @@ void fcs_set_output(const FcsComponent& c, double* v, double out);
 void run_filter(const FcsComponent& c, FcsFrame& f);
 void run_pid(const FcsComponent& c, FcsFrame& f);
 void run_actuator(const FcsComponent& c, FcsFrame& f);
-void run_sensor(const FcsComponent& c, FcsFrame& f);
+void run_sensor(const FcsComponent& c, FcsFrame& f, double in);  // FGSensor with input `in`
+double inertial_sensor_input(const FcsComponent& c, const FcsFrame& f);
+void run_distributor(const FcsComponent& c, FcsFrame& f);
+void run_linear_actuator(const FcsComponent& c, FcsFrame& f);
 double angle_output(const FcsComponent& c, const double* v);
 double waypoint_output(const FcsComponent& c, const SystemsModel& sm, const double* v);
 

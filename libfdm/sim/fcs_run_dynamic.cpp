@@ -199,10 +199,9 @@ void run_actuator(const FcsComponent& c, FcsFrame& f) {
 }
 
 // x: [0] previous input, [1] previous output, [2] drift, [3] quantized count, [4] output.
-void run_sensor(const FcsComponent& c, FcsFrame& f) {
+void run_sensor(const FcsComponent& c, FcsFrame& f, double in) {
   double* v = f.v;
   double* x = f.x;
-  const double in = c.inputs[0].get(v);
   if (v[c.fail_stuck] == 0.0) {
     double out = in;
     if (c.sensor_lag != 0.0) {

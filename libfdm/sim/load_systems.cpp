@@ -8,7 +8,9 @@ namespace sortie {
 void ModelCompiler::systems(const Element& el) {
   declare_properties(el);
   for (const auto& c : el.children) {
-    if (c.name == "property" || c.name == "documentation" || c.name == "sensor_group") continue;
+    if (c.name == "property" || c.name == "documentation" || c.name == "description" ||
+        c.name == "sensor_group")
+      continue;
     if (c.name == "function") {
       m.system_functions.push_back(fc.compile_named(c));
       continue;
@@ -21,7 +23,8 @@ void ModelCompiler::systems(const Element& el) {
     ch.first = static_cast<std::uint32_t>(m.systems.components.size());
     FcsLoader loader{m, fc, ch.rate};
     for (const auto& comp : c.children) {
-      if (comp.name == "property" || comp.name == "documentation") continue;
+      if (comp.name == "property" || comp.name == "documentation" || comp.name == "description")
+        continue;
       m.systems.components.push_back(loader.compile(comp));
     }
     ch.count = static_cast<std::uint32_t>(m.systems.components.size()) - ch.first;

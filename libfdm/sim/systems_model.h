@@ -131,9 +131,16 @@ struct FcsComponent {
   FcsValue a1, a2, a3, a4;  // source/target angle, or target lat/lon, source lat/lon
   double u1 = 1.0, u2 = 1.0, u3 = 1.0, u4 = 1.0;
   double out_scale = 1.0;
+  // accelerometer / gyro / magnetometer: sensor frame (FGSensorOrientation) and location
+  double orient[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};  // body -> sensor
+  int axis = 0;                                             // 0, 1, 2 = X, Y, Z
+  double location_in[3] = {0, 0, 0};                        // structural [in]
   // distributor
   bool exclusive = true;
   std::vector<FcsDistributorCase> cases;
+  // linear_actuator (a1..a4 = set, reset, versus, bias)
+  bool has_set = false, has_reset = false, has_versus = false, has_bias = false;
+  double module = 1.0, lin_hysteresis = 0.1, lin_rate = 0.3, lin_gain = 1.0, lin_lag = 0.0;
 };
 
 struct FcsChannel {

@@ -34,6 +34,8 @@ void run_one(const Model& m, const FcsComponent& c, State& s, Discrete mode) {
   f.v = s.v.data();
   f.mode = mode;
   f.sm = &m.systems;
+  f.m = &m;
+  f.st = &s;
   f.rng = &s.rng;
   const std::uint32_t n = fcs_state_size(c.kind);
   double scratch[8];
