@@ -7,6 +7,8 @@
 #include "libfdm/model/gravity.h"
 #include "libfdm/sim/environment_stage.h"
 #include "libfdm/sim/frames.h"
+#include "libfdm/sim/propulsion_parts.h"
+#include "libfdm/sim/propulsion_run.h"
 #include "libfdm/sim/stages.h"
 
 namespace sortie {
@@ -181,6 +183,17 @@ void mass_properties(const Model& m, State& s, Matrix3d& J) {
     weight += v[pm.weight];
     moment += v[pm.weight] * get3(v, pm.x, pm.y, pm.z);
   }
+  // Tanks (FGPropulsion): their inertia about the CG of the previous evaluation, as JSBSim.
+  double tank_weight = 0.0;
+  Vector3d tank_moment = Vector3d::Zero();
+  Matrix3d J_tanks = Matrix3d::Zero();
+  if (!m.propulsion.tanks.empty()) {
+    ensure_propulsion_state(m, s);
+    propulsion_tank_mass(m, s, get3(v, k.cg_x, k.cg_y, k.cg_z), tank_weight, tank_moment,
+                         J_tanks);
+  }
+  weight += tank_weight;
+  moment += tank_moment;
   const Vector3d cg = moment / weight;
   auto parallel_axis = [&](double mass_slug, const Vector3d& r_in) {
     const Vector3d d = structural_to_body(r_in, cg);
@@ -194,6 +207,7 @@ void mass_properties(const Model& m, State& s, Matrix3d& J) {
   J = mb.J_empty + parallel_axis(mb.empty_weight_lbs / kSlugToLb, mb.cg_empty_in);
   for (const auto& pm : mb.point_masses)
     J += pm.inertia + parallel_axis(v[pm.weight] / kSlugToLb, get3(v, pm.x, pm.y, pm.z));
+  J += J_tanks;
   v[k.weight] = weight;
   v[k.mass] = weight / kSlugToLb;
   v[k.empty_weight] = mb.empty_weight_lbs;

@@ -1,5 +1,7 @@
 #include "libfdm/sim/simulation.h"
 
+#include "libfdm/sim/propulsion_run.h"
+
 #include <cmath>
 
 #include "libfdm/model/airspeed.h"
@@ -157,6 +159,10 @@ void Simulation::run_ic() {
   for (auto& w : writers_) w.open();
   evaluate(m, state_);
   for (auto& w : writers_) w.frame(state_.t, state_.v.data(), state_.rng);
+  // JSBSim's RunIC starts the engines of the `running` initial condition after that frame.
+  for (std::size_t n = 0; n < m.propulsion.engines.size(); ++n)
+    if (ic_.engine_running(static_cast<unsigned>(n)))
+      propulsion_init_running(m, state_, static_cast<int>(n));
   initialize_history(state_);
   state_.integration_suspended = false;
 }
@@ -164,6 +170,7 @@ void Simulation::run_ic() {
 void Simulation::reset(int mode) {
   if (mode & 1)
     for (auto& w : writers_) w.start_new_file();
+  reset_propulsion(*model_, state_);
   if (script_) {
     ScriptHooks hooks;
     state_.t = reset_script(*script_, script_state_, state_.v.data(), hooks);

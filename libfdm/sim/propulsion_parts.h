@@ -1,0 +1,71 @@
+#pragma once
+// The pieces of the propulsion stage (propulsion_run.cpp): tanks, engines and thrusters as
+// JSBSim's FGTank, FGPiston, FGTurbine, FGPropeller and FGThruster compute them.
+#include <Eigen/Dense>
+
+#include "libfdm/model/random.h"
+#include "libfdm/sim/propulsion_model.h"
+
+namespace sortie {
+
+struct Model;
+struct State;
+
+inline constexpr double kSlugToLbs = 32.174049;
+inline constexpr double kHpToFtLbSec = 550.0;
+inline constexpr double kPsfToPa = 47.88;
+inline constexpr double kPsfToInHg = 0.014138;
+inline constexpr double kInHgToPa = 3386.38;
+inline constexpr double kIn3ToM3 = 1.638706e-5;
+inline constexpr double kFtToM = 0.3048;
+
+inline double rankine_to_kelvin(double r) { return r / 1.8; }
+inline double kelvin_to_fahrenheit(double k) { return 1.8 * k - 459.4; }
+
+TankState initial_tank_state(const TankModel& t);
+// FGTank::CalculateInertias. `v` may be null for non-FUNCTION grains.
+void tank_inertias(const TankModel& t, TankState& s, const double* v, RngStream& rng);
+double tank_drain(const TankModel& t, TankState& s, double used, const double* v, RngStream& rng);
+double tank_fill(const TankModel& t, TankState& s, double amount, const double* v, RngStream& rng);
+void tank_set_contents(const TankModel& t, TankState& s, double amount, const double* v,
+                       RngStream& rng);
+inline double tank_unusable(const TankModel& t, const double* v) {
+  return v[t.unusable] * t.density;
+}
+
+// Engines: compute thrust (into the thruster) from the state, advancing it by in.dt.
+void piston_calculate(const EngineModel& e, EngineState& s, const EngineInputs& in, double* v);
+double piston_fuel_need(const EngineModel& e, EngineState& s, const EngineInputs& in);
+void piston_init_running(const EngineModel& e, EngineState& s, EngineInputs& in);
+void piston_reset(const EngineModel& e, EngineState& s, const EngineInputs& in);
+void piston_publish(const EngineModel& e, const EngineState& s, double* v);
+void piston_pull(const EngineModel& e, EngineState& s, const double* v);
+
+void turbine_calculate(const EngineModel& e, EngineState& s, const EngineInputs& in, double* v);
+double turbine_fuel_need(const EngineModel& e, EngineState& s, const EngineInputs& in);
+void turbine_init_running(const EngineModel& e, EngineState& s, EngineInputs& in, double* v);
+void turbine_reset(const EngineModel& e, EngineState& s, const EngineInputs& in, double* v);
+void turbine_publish(const EngineModel& e, const EngineState& s, double* v);
+void turbine_pull(const EngineModel& e, EngineState& s, const double* v);
+
+// Thrusters: FGThruster/FGPropeller::Calculate for the power [ft*lbf/s] or thrust [lbf] the
+// engine hands over; then the body forces and moments about the CG (FGForce).
+double propeller_calculate(const ThrusterModel& t, ThrusterState& s, const EngineInputs& in,
+                           double engine_power);
+double thruster_calculate(const ThrusterModel& t, ThrusterState& s, const EngineInputs& in,
+                          double value);
+void thruster_body_forces(const ThrusterModel& t, ThrusterState& s, const EngineInputs& in);
+void thruster_reset(const ThrusterModel& t, ThrusterState& s);
+void thruster_publish(const ThrusterModel& t, const ThrusterState& s, double* v);
+void thruster_pull(const ThrusterModel& t, ThrusterState& s, const double* v);
+inline double thruster_engine_rpm(const ThrusterModel& t, const ThrusterState& s) {
+  return t.type == ThrusterType::kPropeller ? s.rpm * t.gear_ratio : 0.0;
+}
+inline void thruster_set_rpm(ThrusterState& s, double rpm) { s.rpm = rpm; }
+
+// Mass of the tanks for FGMassBalance: weight [lbs], moment [lbs*in] and inertia about the
+// given CG [slug*ft^2] (JSBSim uses the CG of the previous evaluation for the inertia).
+void propulsion_tank_mass(const Model& m, State& s, const Eigen::Vector3d& cg_in, double& weight,
+                          Eigen::Vector3d& moment, Eigen::Matrix3d& J);
+
+}  // namespace sortie
