@@ -7,6 +7,7 @@
 #include "libfdm/model/gravity.h"
 #include "libfdm/sim/environment_stage.h"
 #include "libfdm/sim/frames.h"
+#include "libfdm/sim/ground_friction.h"
 #include "libfdm/sim/stages.h"
 
 namespace sortie {
@@ -321,9 +322,9 @@ void external_reactions(const Model& m, const Frames& f, State& s, Vector3d& F, 
   set3(v, k.l_ext, k.m_ext, k.n_ext, M);
 }
 
-// JSBSim's FGAccelerations (no ground friction resolution yet).
+// JSBSim's FGAccelerations, with the ground friction resolution.
 void accelerations(const Model& m, const Frames& f, const Matrix3d& J, const Vector3d& F,
-                   Vector3d Mo, const Vector3d& g_ecef, State& s) {
+                   Vector3d Mo, const Vector3d& g_ecef, Discrete mode, State& s) {
   const CoreSlots& k = m.s;
   auto& v = s.v;
   const double mass = v[k.mass];
@@ -335,14 +336,40 @@ void accelerations(const Model& m, const Frames& f, const Matrix3d& J, const Vec
     Mo += (3.0 * m.planet.gm_ft3_s2 * inv_r * inv_r * inv_r) * R.cross(J * R);
   }
   const Matrix3d Jinv = J.inverse();
+  // forces/hold-down: the vehicle is held fixed to the Earth (JSBSim's FGAccelerations).
+  const bool hold_down = v[k.hold_down] != 0.0;
   Vector3d pqri_dot = Jinv * (Mo - w.cross(J * w));
   Vector3d pqr_dot = pqri_dot + w.cross(f.Ti2b * f.omega);
-  const Vector3d body_accel = F / mass;
-  set3(v, k.body_ax, k.body_ay, k.body_az, body_accel);
+  if (hold_down) {
+    pqr_dot.setZero();
+    pqri_dot = w.cross(f.Ti2b * f.omega);
+  }
+  Vector3d body_accel = F / mass;
+  if (hold_down && mode != Discrete::kSteady) body_accel.setZero();
   Vector3d uvw_dot = body_accel - (f.pqr + 2.0 * (f.Ti2b * f.omega)).cross(f.uvw);
   uvw_dot -= f.Ti2b * f.omega.cross(f.omega.cross(s.x.r_eci));
   uvw_dot += f.Tec2b * g_ecef;
-  const Vector3d uvwi_dot = f.Tb2i * (body_accel + f.Tec2b * g_ecef);
+  Vector3d uvwi_dot = f.Tb2i * (body_accel + f.Tec2b * g_ecef);
+  if (hold_down) {
+    uvw_dot.setZero();
+    uvwi_dot = f.omega.cross(f.omega.cross(s.x.r_eci));
+  } else {
+    // Ground friction, resolved against the accelerations above (JSBSim's ResolveFrictionForces).
+    const FrictionInputs fi{v[k.mass], Jinv, f.uvw, f.pqr, uvw_dot, pqr_dot};
+    Vector3d Ff, Mf;
+    resolve_friction(fi, s.ground, Ff, Mf);
+    const Vector3d accel = Ff / v[k.mass], omegadot = Jinv * Mf;
+    body_accel += accel;
+    uvw_dot += accel;
+    uvwi_dot += f.Tb2i * accel;
+    pqr_dot += omegadot;
+    pqri_dot += omegadot;
+    set3(v, k.fbx_gear, k.fby_gear, k.fbz_gear, get3(v, k.fbx_gear, k.fby_gear, k.fbz_gear) + Ff);
+    set3(v, k.l_gear, k.m_gear, k.n_gear, get3(v, k.l_gear, k.m_gear, k.n_gear) + Mf);
+    set3(v, k.fbx_total, k.fby_total, k.fbz_total, F + Ff);
+    set3(v, k.l_total, k.m_total, k.n_total, Mo + Mf);
+  }
+  set3(v, k.body_ax, k.body_ay, k.body_az, body_accel);
   set3(v, k.pidot, k.qidot, k.ridot, pqri_dot);
   set3(v, k.pdot, k.qdot, k.rdot, pqr_dot);
   set3(v, k.udot, k.vdot, k.wdot, uvw_dot);
@@ -402,7 +429,7 @@ void evaluate(const Model& m, State& s, Discrete mode) {
   set3(v, k.fbx_total, k.fby_total, k.fbz_total, F);
   set3(v, k.l_total, k.m_total, k.n_total, M);
   set3(v, k.fbx_weight, k.fby_weight, k.fbz_weight, v[k.mass] * (f.Tec2b * g_ecef));
-  accelerations(m, f, J, F, M, g_ecef, s);
+  accelerations(m, f, J, F, M, g_ecef, mode, s);
 }
 
 }  // namespace sortie

@@ -192,16 +192,6 @@ bool Simulation::check_finite() {
     message_ = "state became non-finite at t = " + std::to_string(state_.t) + " s";
     return false;
   }
-  const Model& m = *model_;
-  for (const auto& c : m.ground.contacts) {
-    (void)c;
-    if (state_.v[m.s.h_agl] <= 0.0) {
-      status_ = RunStatus::kUnsupported;
-      message_ = "a ground contact reached the terrain at t = " + std::to_string(state_.t) +
-                 " s; gear and contact forces are not built yet";
-      return false;
-    }
-  }
   return true;
 }
 
