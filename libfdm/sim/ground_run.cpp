@@ -1,6 +1,8 @@
 // JSBSim's FGGroundReactions::Run and FGLGear::GetBodyForces: the normal (strut) force of every
 // contact touching the flat terrain, and the friction constraints that accelerations() resolves
 // (ground_friction.cpp).
+#include "libfdm/sim/ground_run.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -279,6 +281,22 @@ void size_state(const Model& m, GroundState& gs) {
 }
 
 }  // namespace
+
+void reset_ground(const Model& m, State& s) {
+  GroundState& gs = s.ground;
+  size_state(m, gs);
+  for (std::size_t i = 0; i < gs.units.size(); ++i) {
+    const bool latch = gs.units[i].use_fcs_gear_pos;
+    gs.units[i] = Unit{};
+    gs.units[i].use_fcs_gear_pos = latch;
+    const Contact& g = m.ground.contacts[i];
+    if (g.pos_norm != kNoProp) s.v[g.pos_norm] = 1.0;
+    if (g.steer_pos_deg != kNoProp) s.v[g.steer_pos_deg] = 0.0;
+  }
+  gs.multipliers.clear();
+  gs.last_steer_cmd = 0.0;
+  s.v[m.s.steer_cmd] = 0.0;
+}
 
 void run_ground(const Model& m, const Frames& f, State& s, Discrete mode, Eigen::Vector3d& F,
                 Eigen::Vector3d& M) {

@@ -6,6 +6,7 @@
 #include "libfdm/model/geodesy.h"
 #include "libfdm/sim/dynamics.h"
 #include "libfdm/sim/frames.h"
+#include "libfdm/sim/ground_run.h"
 #include "libfdm/sim/load.h"
 #include "libfdm/sim/propagate.h"
 
@@ -162,6 +163,7 @@ void Simulation::run_ic() {
 }
 
 void Simulation::reset(int mode) {
+  reset_ground(*model_, state_);  // JSBSim re-initializes its models before the script
   if (mode & 1)
     for (auto& w : writers_) w.start_new_file();
   if (script_) {
