@@ -9,6 +9,7 @@
 #include "libfdm/sim/dynamics.h"
 #include "libfdm/sim/fcs_run.h"
 #include "libfdm/sim/frames.h"
+#include "libfdm/sim/ground_run.h"
 #include "libfdm/sim/load.h"
 #include "libfdm/sim/propagate.h"
 #include "libfdm/sim/winds.h"
@@ -177,6 +178,7 @@ void Simulation::run_ic() {
 }
 
 void Simulation::reset(int mode) {
+  reset_ground(*model_, state_);  // JSBSim re-initializes its models before the script
   if (mode & 1)
     for (auto& w : writers_) w.start_new_file();
   reset_winds(*model_, state_);
@@ -209,16 +211,6 @@ bool Simulation::check_finite() {
     status_ = RunStatus::kNonFinite;
     message_ = "state became non-finite at t = " + std::to_string(state_.t) + " s";
     return false;
-  }
-  const Model& m = *model_;
-  for (const auto& c : m.ground.contacts) {
-    (void)c;
-    if (state_.v[m.s.h_agl] <= 0.0) {
-      status_ = RunStatus::kUnsupported;
-      message_ = "a ground contact reached the terrain at t = " + std::to_string(state_.t) +
-                 " s; gear and contact forces are not built yet";
-      return false;
-    }
   }
   return true;
 }
