@@ -55,6 +55,7 @@ function(sortie_add_test name)
 endfunction()
 
 add_subdirectory(libfdm)
+add_subdirectory(campaign)
 add_subdirectory(cli)
 add_subdirectory(bench)
 add_subdirectory(tests)

@@ -5,4 +5,7 @@
 namespace sortie::cli {
 int run_command(const std::vector<std::string>& args);
 int catalog_command(const std::vector<std::string>& args);
+int campaign_command(const std::vector<std::string>& args);
+int replay_command(const std::vector<std::string>& args);
+int export_command(const std::vector<std::string>& args, const std::string& sortie_exe);
 }  // namespace sortie::cli

@@ -1,5 +1,6 @@
 // The one `sortie` executable: parses the subcommand and hands over to its module.
 #include <cstdio>
+#include <filesystem>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -15,6 +16,9 @@ void print_usage() {
                "commands:\n"
                "  run        run a JSBSim-format script or aircraft (JSBSim batch options)\n"
                "  catalog    list the properties of an aircraft\n"
+               "  campaign   run a dispersion campaign into one HDF5 archive (--jobs N, or mpirun)\n"
+               "  replay     rerun one run of an archive and check it bit for bit\n"
+               "  export     write one run of an archive as a standalone deck\n"
                "  --version  print version and the commit it was built from\n";
 }
 
@@ -36,6 +40,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> rest(args.begin() + 1, args.end());
   if (cmd == "run") return sortie::cli::run_command(rest);
   if (cmd == "catalog") return sortie::cli::catalog_command(rest);
+  if (cmd == "campaign") return sortie::cli::campaign_command(rest);
+  if (cmd == "replay") return sortie::cli::replay_command(rest);
+  if (cmd == "export") return sortie::cli::export_command(rest, std::filesystem::read_symlink("/proc/self/exe").string());
   // JSBSim users type `sortie --script=...`: treat leading options as `run`.
   if (cmd.rfind("--", 0) == 0) return sortie::cli::run_command(args);
   std::cerr << "sortie: unknown command '" << cmd << "' (see sortie --help)\n";

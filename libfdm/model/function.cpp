@@ -1,4 +1,5 @@
 #include "libfdm/model/function.h"
+#include "libfdm/model/dispersion.h"
 
 #include <array>
 #include <limits>
@@ -135,7 +136,13 @@ class Builder {
 void Builder::argument(const Element& el) {
   const std::string& op = el.name;
   if (op == "property" || op == "p") return property(el);
-  if (op == "value" || op == "v") return constant(el.number());
+  if (op == "value" || op == "v") {
+    // A dispersed constant reads its hidden slot (dispersion.h); otherwise it folds.
+    const double x = el.number();
+    const PropId slot = dispersed_slot(fc_.props, el, "function/" + op, x, "");
+    if (slot == kNoProp) return constant(x);
+    return push(Expr::Node{Op::kProp, 0, 1, slot, 0.0, 0.0});
+  }
   if (op == "pi") return constant(3.14159265358979323846);
   if (op == "table" || op == "t") return table(el);
   const OpSpec* spec = find_op(op);

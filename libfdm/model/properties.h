@@ -35,6 +35,19 @@ struct PropertyInfo {
   int setter = -1;
 };
 
+// A number in a model file carrying JSBSim's dispersion= attribute (dispersion.h). It is compiled
+// into a hidden slot whose initial value is the nominal, so that a campaign disperses it by writing
+// the slot; outside a campaign the nominal holds.
+struct Dispersible {
+  PropId slot = kNoProp;
+  std::string element;      // element name and context, e.g. "mass_balance/ixx"
+  SourceLoc origin;         // file:line of the element
+  double nominal = 0.0;     // in `unit`
+  double dispersion = 0.0;  // JSBSim's D, in `unit`
+  std::string type;         // gaussian | uniform | gaussiansigned | uniformsigned
+  std::string unit;         // unit the slot holds (JSBSim internal), empty when none
+};
+
 class PropertyRegistry {
  public:
   // "/fdm/jsbsim/a/b[0]/c" -> "a/b/c"; "a[2]" stays "a[2]".
@@ -63,8 +76,12 @@ class PropertyRegistry {
   std::size_t size() const { return info_.size(); }
   std::vector<double> initial_values() const;
 
+  void add_dispersible(Dispersible d) { dispersibles_.push_back(std::move(d)); }
+  const std::vector<Dispersible>& dispersibles() const { return dispersibles_; }
+
  private:
   std::vector<PropertyInfo> info_;
+  std::vector<Dispersible> dispersibles_;
   std::unordered_map<std::string, PropId> index_;
 };
 

@@ -1,4 +1,5 @@
 #include "libfdm/sim/dynamics.h"
+#include "libfdm/sim/mass_dispersion.h"
 
 #include <cmath>
 #include <numbers>
@@ -197,8 +198,9 @@ void mass_properties(const Model& m, State& s, Matrix3d& J) {
   const CoreSlots& k = m.s;
   auto& v = s.v;
   const MassBalance& mb = m.mass;
-  double weight = mb.empty_weight_lbs;
-  Vector3d moment = mb.empty_weight_lbs * mb.cg_empty_in;
+  const EmptyMass e = empty_mass(mb, v.data());  // dispersed numbers read their slots
+  double weight = e.weight_lbs;
+  Vector3d moment = e.weight_lbs * e.cg_in;
   for (const auto& pm : mb.point_masses) {
     weight += v[pm.weight];
     moment += v[pm.weight] * get3(v, pm.x, pm.y, pm.z);
@@ -213,12 +215,12 @@ void mass_properties(const Model& m, State& s, Matrix3d& J) {
         sd[0] * d[0] + sd[1] * d[1];
     return I;
   };
-  J = mb.J_empty + parallel_axis(mb.empty_weight_lbs / kSlugToLb, mb.cg_empty_in);
+  J = e.J + parallel_axis(e.weight_lbs / kSlugToLb, e.cg_in);
   for (const auto& pm : mb.point_masses)
     J += pm.inertia + parallel_axis(v[pm.weight] / kSlugToLb, get3(v, pm.x, pm.y, pm.z));
   v[k.weight] = weight;
   v[k.mass] = weight / kSlugToLb;
-  v[k.empty_weight] = mb.empty_weight_lbs;
+  v[k.empty_weight] = e.weight_lbs;
   set3(v, k.cg_x, k.cg_y, k.cg_z, cg);
   v[k.ixx] = J(0, 0);
   v[k.iyy] = J(1, 1);

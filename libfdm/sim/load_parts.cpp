@@ -1,5 +1,8 @@
 #include "libfdm/sim/load_parts.h"
 
+#include "libfdm/model/dispersion.h"
+#include "libfdm/sim/mass_dispersion.h"
+
 #include <algorithm>
 
 #include "libfdm/parse/units.h"
@@ -109,19 +112,49 @@ void ModelCompiler::metrics(const Element& el) {
   }
 }
 
+namespace {
+
+// A dispersible number of <mass_balance>: its value, and its hidden slot when dispersed.
+double mass_number(Model& m, const Element& parent, const char* name, const char* unit,
+                   PropId& slot) {
+  const Element* c = parent.child(name);
+  if (!c) return 0.0;
+  const double x = c->number_in(unit);
+  slot = dispersed_slot(m.props, *c, std::string("mass_balance/") + name, x, unit);
+  return x;
+}
+
+void dispersible_location(Model& m, const Element& loc, const char* context, PropId* slots,
+                          const Eigen::Vector3d& r, bool existing) {
+  const char* names[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    const Element* c = loc.child(names[i]);
+    if (!c) continue;
+    const std::string where = std::string(context) + "/" + names[i];
+    if (existing)
+      record_dispersion(m.props, *c, where, slots[i], r[i], "IN");
+    else
+      slots[i] = dispersed_slot(m.props, *c, where, r[i], "IN");
+  }
+}
+
+}  // namespace
+
 void ModelCompiler::mass_balance(const Element& el) {
   MassBalance& mb = m.mass;
-  auto get = [&](const char* n) { return el.child_number_in_or(n, "SLUG*FT2", 0.0); };
-  const double ixx = get("ixx"), iyy = get("iyy"), izz = get("izz");
-  const double ixy = get("ixy"), ixz = get("ixz"), iyz = get("iyz");
-  if (el.attr_or("negated_crossproduct_inertia", "true") == "false")
-    mb.J_empty << ixx, ixy, -ixz, ixy, iyy, iyz, -ixz, iyz, izz;
-  else
-    mb.J_empty << ixx, -ixy, ixz, -ixy, iyy, -iyz, ixz, -iyz, izz;
-  mb.empty_weight_lbs = el.child_number_in("emptywt", "LBS");
+  double I[6];
+  const char* inames[6] = {"ixx", "iyy", "izz", "ixy", "ixz", "iyz"};
+  for (int i = 0; i < 6; ++i) I[i] = mass_number(m, el, inames[i], "SLUG*FT2", mb.inertia_slot[i]);
+  mb.negated_crossproduct = el.attr_or("negated_crossproduct_inertia", "true") != "false";
+  mb.J_empty = empty_inertia(I, mb.negated_crossproduct);
+  if (!el.child("emptywt")) el.fail("<mass_balance> needs <emptywt>");
+  mb.empty_weight_lbs = mass_number(m, el, "emptywt", "LBS", mb.empty_weight_slot);
   if (!(mb.empty_weight_lbs > 0.0)) el.fail("<emptywt> must be positive");
   for (const Element* loc : el.children_named("location"))
-    if (loc->attr_or("name", "") == "CG") mb.cg_empty_in = read_location(*loc, "IN");
+    if (loc->attr_or("name", "") == "CG") {
+      mb.cg_empty_in = read_location(*loc, "IN");
+      dispersible_location(m, *loc, "mass_balance/location[CG]", mb.cg_slot, mb.cg_empty_in, false);
+    }
   int i = 0;
   for (const Element* pm : el.children_named("pointmass")) {
     const std::string idx = i == 0 ? "" : "[" + std::to_string(i) + "]";
@@ -131,13 +164,17 @@ void ModelCompiler::mass_balance(const Element& el) {
     p.x = m.props.define("inertia/pointmass-location-X-inches" + idx, kReadWrite, 0.0, pm->loc);
     p.y = m.props.define("inertia/pointmass-location-Y-inches" + idx, kReadWrite, 0.0, pm->loc);
     p.z = m.props.define("inertia/pointmass-location-Z-inches" + idx, kReadWrite, 0.0, pm->loc);
-    m.props.set_initial(p.weight, pm->child_number_in("weight", "LBS"));
+    const double w = pm->child_number_in("weight", "LBS");
+    m.props.set_initial(p.weight, w);
+    record_dispersion(m.props, *pm->child("weight"), "mass_balance/pointmass/weight", p.weight, w, "LBS");
     const Element* loc = pm->child("location");
     if (!loc) pm->fail("<pointmass> needs a <location>");
     const Eigen::Vector3d r = read_location(*loc, "IN");
     m.props.set_initial(p.x, r[0]);
     m.props.set_initial(p.y, r[1]);
     m.props.set_initial(p.z, r[2]);
+    PropId xyz[3] = {p.x, p.y, p.z};
+    dispersible_location(m, *loc, "mass_balance/pointmass/location", xyz, r, true);
     if (pm->child("form")) pm->child("form")->fail("<form> point-mass shapes are not supported yet");
     p.inertia.diagonal() << pm->child_number_in_or("ixx", "SLUG*FT2", 0.0),
         pm->child_number_in_or("iyy", "SLUG*FT2", 0.0), pm->child_number_in_or("izz", "SLUG*FT2", 0.0);

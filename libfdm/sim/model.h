@@ -25,6 +25,12 @@ struct MassBalance {
   Eigen::Vector3d cg_empty_in = Eigen::Vector3d::Zero();  // structural frame [in]
   Eigen::Matrix3d J_empty = Eigen::Matrix3d::Zero();     // about the empty CG [slug*ft^2]
   std::vector<PointMass> point_masses;
+  // Hidden slots of dispersed empty-mass numbers (model/dispersion.h); kNoProp: the numbers
+  // above hold. Inertias in file order ixx iyy izz ixy ixz iyz, with the file's sign convention.
+  PropId empty_weight_slot = kNoProp;
+  PropId cg_slot[3] = {kNoProp, kNoProp, kNoProp};
+  PropId inertia_slot[6] = {kNoProp, kNoProp, kNoProp, kNoProp, kNoProp, kNoProp};
+  bool negated_crossproduct = true;
 };
 
 enum class AeroAxes { kWind, kBodyXYZ, kBodyAxialNormal, kStability };

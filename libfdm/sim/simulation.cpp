@@ -129,7 +129,7 @@ Simulation Simulation::load(const RunOptions& o) {
   for (const auto& [name, value] : o.properties) {
     auto id = m.props.find(name);
     if (!id) throw LoadError({}, "--property: unknown property \"" + name + "\"");
-    s.v[*id] = value;
+    sim.write_property(*id, value);  // ic/* set the initial conditions, as in JSBSim
   }
   if (sim.script_) {
     sim.script_state_ = initial_script_state(*sim.script_);
@@ -141,6 +141,15 @@ Simulation Simulation::load(const RunOptions& o) {
   if (o.outputs)
     for (const auto& spec : sim.output_specs_) sim.writers_.emplace_back(*spec, out_dir, s.dt);
   return sim;
+}
+
+void Simulation::restore(const Snapshot& snap) {
+  state_ = snap.state;
+  script_state_ = snap.script;
+  ic_ = snap.ic;
+  ended_ = false;
+  status_ = RunStatus::kFinished;
+  message_.clear();
 }
 
 void Simulation::run_ic() {

@@ -52,6 +52,21 @@ class Simulation {
   const std::vector<std::string>& remarks() const { return remarks_; }
   std::function<void(const std::string&)> console;  // notify text and remarks
 
+  // Reset-and-rerun (campaigns): everything a run changes, taken after load() and restored
+  // before each run; outputs are left alone (load with outputs = false).
+  struct Snapshot {
+    State state;
+    ScriptState script;
+    InitialConditions ic;
+  };
+  Snapshot snapshot() const { return {state_, script_state_, ic_}; }
+  void restore(const Snapshot& snap);
+  // Write a property as a script set or --property does (ic/* also change the initial conditions).
+  void set_property(PropId id, double value) { write_property(id, value); }
+  const IcEnvironment& ic_environment() const { return ic_env_; }
+  void set_initial_conditions(const InitialConditions& ic) { ic_ = ic; }
+  double end_time() const { return end_time_; }
+
  private:
   void write_property(PropId id, double value);
   void reset(int mode);

@@ -1,0 +1,23 @@
+# Campaigns: dispersions, sampling, seeding, the run loop (OpenMP / MPI), the HDF5 archive.
+# HDF5 (Debian's serial build), OpenSSL (SHA-256), OpenMP and MPI stay private to this target.
+find_package(OpenMP REQUIRED)
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(OpenSSL REQUIRED)
+find_path(SORTIE_HDF5_INCLUDE hdf5.h PATHS /usr/include/hdf5/serial NO_DEFAULT_PATH)
+find_library(SORTIE_HDF5_LIB hdf5 PATHS /usr/lib/x86_64-linux-gnu/hdf5/serial NO_DEFAULT_PATH)
+if(NOT SORTIE_HDF5_INCLUDE OR NOT SORTIE_HDF5_LIB)
+  find_package(HDF5 REQUIRED COMPONENTS C)
+  set(SORTIE_HDF5_INCLUDE ${HDF5_INCLUDE_DIRS})
+  set(SORTIE_HDF5_LIB ${HDF5_C_LIBRARIES})
+endif()
+
+file(GLOB SORTIE_CAMPAIGN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(sortie_campaign STATIC ${SORTIE_CAMPAIGN_SOURCES})
+target_include_directories(sortie_campaign PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(sortie_campaign SYSTEM PRIVATE ${SORTIE_HDF5_INCLUDE})
+target_link_libraries(sortie_campaign PUBLIC sortie_fdm
+                      PRIVATE ${SORTIE_HDF5_LIB} OpenSSL::Crypto OpenMP::OpenMP_CXX MPI::MPI_CXX)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
+target_compile_definitions(sortie_campaign PRIVATE
+  SORTIE_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}"
+  SORTIE_CXX_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")

@@ -1,0 +1,267 @@
+#include "campaign/archive.h"
+
+#include <openssl/evp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+#include "campaign/hdf5_util.h"
+
+namespace sortie::campaign {
+
+using h5::Handle;
+
+std::string sha256_hex(const std::string& data) {
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int n = 0;
+  if (!EVP_Digest(data.data(), data.size(), md, &n, EVP_sha256(), nullptr))
+    throw std::runtime_error("SHA-256 failed");
+  std::string hex;
+  char b[3];
+  for (unsigned i = 0; i < n; ++i) {
+    std::snprintf(b, sizeof b, "%02x", md[i]);
+    hex += b;
+  }
+  return hex;
+}
+
+Sha256::Sha256() : ctx_(EVP_MD_CTX_new()) { EVP_DigestInit_ex(static_cast<EVP_MD_CTX*>(ctx_), EVP_sha256(), nullptr); }
+Sha256::~Sha256() { EVP_MD_CTX_free(static_cast<EVP_MD_CTX*>(ctx_)); }
+void Sha256::update(const char* data, std::size_t n) { EVP_DigestUpdate(static_cast<EVP_MD_CTX*>(ctx_), data, n); }
+std::string Sha256::hex() {
+  unsigned char md[EVP_MAX_MD_SIZE];
+  unsigned int n = 0;
+  EVP_DigestFinal_ex(static_cast<EVP_MD_CTX*>(ctx_), md, &n);
+  std::string out;
+  char b[3];
+  for (unsigned i = 0; i < n; ++i) {
+    std::snprintf(b, sizeof b, "%02x", md[i]);
+    out += b;
+  }
+  return out;
+}
+
+std::string timeseries_name(int k) {
+  char b[32];
+  std::snprintf(b, sizeof b, "run_%06d", k);
+  return b;
+}
+
+struct ArchiveWriter::Impl {
+  Handle file;
+  int runs = 0;
+  hsize_t n_metrics = 0;
+};
+
+ArchiveWriter::ArchiveWriter() : impl_(std::make_unique<Impl>()) {}
+ArchiveWriter::ArchiveWriter(ArchiveWriter&&) noexcept = default;
+ArchiveWriter::~ArchiveWriter() {
+  if (impl_ && impl_->file.get() >= 0) H5Fflush(impl_->file, H5F_SCOPE_GLOBAL);
+}
+
+namespace {
+
+void write_inputs(hid_t f, const ArchiveHeader& h) {
+  Handle g = h5::group(f, "inputs", true);
+  for (std::size_t i = 0; i < h.inputs.size(); ++i) {
+    const InputFile& in = h.inputs[i];
+    const std::string base = in.path.substr(in.path.find_last_of('/') + 1);
+    char name[300];
+    std::snprintf(name, sizeof name, "%02zu_%s", i, base.c_str());
+    h5::write_string_scalar(g, name, in.text);
+    Handle d(h5::check(H5Dopen2(g, name, H5P_DEFAULT), name), H5Dclose);
+    h5::attr_string(d, "path", in.path);
+    h5::attr_string(d, "role", in.role);
+    h5::attr_string(d, "sha256", in.sha256);
+  }
+}
+
+void write_tables(hid_t f, const ArchiveHeader& h) {
+  const auto runs = static_cast<hsize_t>(h.runs);
+  {
+    Handle g = h5::group(f, "campaign", true);
+    h5::write_string_scalar(g, "definition", h.campaign_text);
+    h5::attr_string(g, "name", h.name);
+    h5::attr_u64(g, "seed", h.seed);
+    h5::attr_i64(g, "runs", h.runs);
+    h5::attr_string(g, "sampler", h.sampler);
+  }
+  {
+    Handle g = h5::group(f, "samples", true);
+    h5::write_array(g, "values", H5T_NATIVE_DOUBLE, h.samples.data(), runs, h.param_names.size(), false);
+    h5::write_strings(g, "names", h.param_names);
+    h5::write_strings(g, "units", h.param_units);
+    h5::write_strings(g, "origins", h.param_origins);
+  }
+  {
+    Handle g = h5::group(f, "runs", true);
+    const std::vector<int> status(runs, kPending);
+    h5::write_array(g, "status", H5T_NATIVE_INT32, status.data(), runs, 0, false);
+    h5::write_strings(g, "message", std::vector<std::string>(runs));
+    const std::vector<std::uint64_t> seeds(runs, 0);
+    h5::write_array(g, "seed", H5T_NATIVE_UINT64, seeds.data(), runs, 0, false);
+    const std::vector<double> wall(runs, std::numeric_limits<double>::quiet_NaN());
+    h5::write_array(g, "wall_time", H5T_NATIVE_DOUBLE, wall.data(), runs, 0, false);
+  }
+  {
+    Handle g = h5::group(f, "metrics", true);
+    const std::vector<double> m(runs * h.metric_names.size(), std::numeric_limits<double>::quiet_NaN());
+    h5::write_array(g, "values", H5T_NATIVE_DOUBLE, m.data(), runs, h.metric_names.size(), false);
+    h5::write_strings(g, "names", h.metric_names);
+    h5::write_strings(g, "units", h.metric_units);
+  }
+  {
+    Handle g = h5::group(f, "timeseries", true);
+    std::vector<std::string> ch{"time"};
+    ch.insert(ch.end(), h.channel_names.begin(), h.channel_names.end());
+    h5::write_strings(g, "names", ch);
+  }
+}
+
+}  // namespace
+
+ArchiveWriter ArchiveWriter::create(const std::filesystem::path& file, const ArchiveHeader& h) {
+  ArchiveWriter w;
+  Handle fapl(h5::check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"), H5Pclose);
+  w.impl_->file = Handle(h5::check(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), ("creating " + file.string()).c_str()), H5Fclose);
+  w.impl_->runs = h.runs;
+  w.impl_->n_metrics = h.metric_names.size();
+  {
+    Handle g = h5::group(w.impl_->file, "provenance", true);
+    for (const auto& [k, v] : h.provenance) h5::attr_string(g, k.c_str(), v);
+  }
+  write_inputs(w.impl_->file, h);
+  write_tables(w.impl_->file, h);
+  H5Fflush(w.impl_->file, H5F_SCOPE_GLOBAL);
+  return w;
+}
+
+ArchiveWriter ArchiveWriter::open(const std::filesystem::path& file) {
+  ArchiveWriter w;
+  w.impl_->file = Handle(h5::check(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), ("opening " + file.string()).c_str()), H5Fclose);
+  Handle g = h5::group(w.impl_->file, "runs", false);
+  w.impl_->runs = static_cast<int>(h5::dims(g, "status").at(0));
+  Handle m = h5::group(w.impl_->file, "metrics", false);
+  w.impl_->n_metrics = h5::read_strings(m, "names").size();
+  return w;
+}
+
+std::vector<int> ArchiveWriter::statuses() const {
+  Handle g = h5::group(impl_->file, "runs", false);
+  std::vector<int> s(static_cast<std::size_t>(impl_->runs));
+  h5::read_array(g, "status", H5T_NATIVE_INT32, s.data());
+  return s;
+}
+
+void ArchiveWriter::write_run(int k, const RunResult& r) {
+  const hid_t f = impl_->file;
+  const auto row = static_cast<hsize_t>(k);
+  {
+    Handle g = h5::group(f, "timeseries", false);
+    const std::string name = timeseries_name(k);
+    if (h5::exists(g, name.c_str())) H5Ldelete(g, name.c_str(), H5P_DEFAULT);
+    if (r.frames > 0) {
+      const hsize_t cols = r.series.size() / static_cast<std::size_t>(r.frames);
+      h5::write_array(g, name.c_str(), H5T_NATIVE_DOUBLE, r.series.data(), static_cast<hsize_t>(r.frames), cols, true);
+    }
+  }
+  {
+    Handle g = h5::group(f, "metrics", false);
+    if (impl_->n_metrics) h5::write_row(g, "values", H5T_NATIVE_DOUBLE, r.metrics.data(), row, impl_->n_metrics);
+  }
+  Handle g = h5::group(f, "runs", false);
+  h5::write_string_at(g, "message", row, r.message);
+  h5::write_row(g, "seed", H5T_NATIVE_UINT64, &r.seed, row, 1);
+  h5::write_row(g, "wall_time", H5T_NATIVE_DOUBLE, &r.wall_s, row, 1);
+  // Status last: a run counts as done only once everything else of it is in the file.
+  h5::write_row(g, "status", H5T_NATIVE_INT32, &r.status, row, 1);
+  H5Fflush(f, H5F_SCOPE_GLOBAL);
+}
+
+void ArchiveWriter::set_provenance(const std::string& key, const std::string& value) {
+  Handle g = h5::group(impl_->file, "provenance", false);
+  h5::attr_string(g, key.c_str(), value);
+  H5Fflush(impl_->file, H5F_SCOPE_GLOBAL);
+}
+
+ArchiveContents read_archive(const std::filesystem::path& file) {
+  ArchiveContents c;
+  Handle f(h5::check(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), ("opening " + file.string()).c_str()), H5Fclose);
+  {
+    Handle g = h5::group(f, "provenance", false);
+    for (const auto& n : h5::attr_names(g)) c.provenance[n] = h5::read_attr_string(g, n.c_str());
+  }
+  {
+    Handle g = h5::group(f, "inputs", false);
+    H5G_info_t info;
+    H5Gget_info(g, &info);
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+      char name[300];
+      H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name, H5P_DEFAULT);
+      InputFile in;
+      in.text = h5::read_string_scalar(g, name);
+      Handle d(h5::check(H5Dopen2(g, name, H5P_DEFAULT), name), H5Dclose);
+      in.path = h5::read_attr_string(d, "path");
+      in.role = h5::read_attr_string(d, "role");
+      in.sha256 = h5::read_attr_string(d, "sha256");
+      c.inputs.push_back(in);
+    }
+  }
+  {
+    Handle g = h5::group(f, "campaign", false);
+    c.campaign_text = h5::read_string_scalar(g, "definition");
+    c.name = h5::read_attr_string(g, "name");
+    c.sampler = h5::read_attr_string(g, "sampler");
+    c.seed = h5::read_attr_u64(g, "seed");
+    c.runs = static_cast<int>(h5::read_attr_u64(g, "runs"));
+  }
+  const auto runs = static_cast<std::size_t>(c.runs);
+  {
+    Handle g = h5::group(f, "samples", false);
+    c.param_names = h5::read_strings(g, "names");
+    c.param_units = h5::read_strings(g, "units");
+    c.param_origins = h5::read_strings(g, "origins");
+    c.samples.resize(runs * c.param_names.size());
+    if (!c.samples.empty()) h5::read_array(g, "values", H5T_NATIVE_DOUBLE, c.samples.data());
+  }
+  {
+    Handle g = h5::group(f, "runs", false);
+    c.status.resize(runs);
+    h5::read_array(g, "status", H5T_NATIVE_INT32, c.status.data());
+    c.message = h5::read_strings(g, "message");
+    c.run_seed.resize(runs);
+    h5::read_array(g, "seed", H5T_NATIVE_UINT64, c.run_seed.data());
+    c.wall_time.resize(runs);
+    h5::read_array(g, "wall_time", H5T_NATIVE_DOUBLE, c.wall_time.data());
+  }
+  {
+    Handle g = h5::group(f, "metrics", false);
+    c.metric_names = h5::read_strings(g, "names");
+    c.metric_units = h5::read_strings(g, "units");
+    c.metrics.resize(runs * c.metric_names.size());
+    if (!c.metrics.empty()) h5::read_array(g, "values", H5T_NATIVE_DOUBLE, c.metrics.data());
+  }
+  {
+    Handle g = h5::group(f, "timeseries", false);
+    c.channel_names = h5::read_strings(g, "names");
+    if (!c.channel_names.empty()) c.channel_names.erase(c.channel_names.begin());  // "time"
+  }
+  return c;
+}
+
+std::vector<double> read_timeseries(const std::filesystem::path& file, int k, int& frames) {
+  Handle f(h5::check(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "opening archive"), H5Fclose);
+  Handle g = h5::group(f, "timeseries", false);
+  const std::string name = timeseries_name(k);
+  frames = 0;
+  if (!h5::exists(g, name.c_str())) return {};
+  const auto d = h5::dims(g, name.c_str());
+  std::vector<double> out(d.at(0) * d.at(1));
+  h5::read_array(g, name.c_str(), H5T_NATIVE_DOUBLE, out.data());
+  frames = static_cast<int>(d[0]);
+  return out;
+}
+
+}  // namespace sortie::campaign

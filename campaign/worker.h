@@ -1,0 +1,74 @@
+#pragma once
+// One campaign worker: loads and compiles the model once, keeps the initial run state, and for
+// each run restores it, writes the sampled values, flies the run and records it. One per thread
+// or rank; nothing is shared between workers.
+#include <chrono>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "campaign/spec.h"
+
+namespace sortie::campaign {
+
+// Run status codes as stored in /runs/status.
+enum RunCode : int { kPending = 0, kOk = 1, kCriterionFailed = 2, kNonFinite = 3, kError = 4, kTimeout = 5 };
+
+// One column of the samples table.
+struct Parameter {
+  enum class Target { kProperty, kIcElement };
+  std::string name;
+  std::string unit;
+  std::string origin;     // "file:line" of the definition
+  Distribution dist;      // what the sampler draws from
+  Reference reference = Reference::kAbsolute;
+  double nominal = 0.0;
+  Target target = Target::kProperty;
+  int slot = -1;          // PropId (kProperty) or index of the init-file element (kIcElement)
+  int group = -1;         // correlation group
+};
+
+struct RunResult {
+  int status = kPending;
+  std::string message;
+  std::uint64_t seed = 0;  // key of the run's FDM random stream (State::rng)
+  double wall_s = 0.0;
+  std::vector<double> metrics;  // NaN where absent
+  std::vector<double> series;   // frames x (1 + channels), row-major
+  int frames = 0;
+};
+
+class Worker {
+ public:
+  // Throws LoadError (file:line) for anything that cannot apply.
+  explicit Worker(const CampaignSpec& spec);
+  ~Worker();
+  Worker(Worker&&) noexcept;
+
+  const std::vector<Parameter>& parameters() const;
+  const std::vector<std::string>& channel_names() const;
+  const std::vector<std::string>& metric_names() const;
+  const std::vector<std::string>& metric_units() const;
+  // Every input file read (the campaign file first), as absolute paths, and their paths
+  // relative to the JSBSim root (".." for the campaign file's place).
+  const std::vector<std::filesystem::path>& input_files() const;
+  // The sampler over the parameters (correlation groups included).
+  Sampler make_sampler() const;
+  // Sampler output -> values written into the run (relative/offset references applied).
+  std::vector<double> values_from_sample(const std::vector<double>& drawn) const;
+
+  RunResult run(int index, const std::vector<double>& values);
+  std::string property_name(int slot) const;  // canonical name of a property slot
+
+  struct Impl;  // worker_impl.h
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// Seed of run `index`: the key of its FDM random stream.
+std::uint64_t run_seed(std::uint64_t campaign_seed, int index);
+
+}  // namespace sortie::campaign
