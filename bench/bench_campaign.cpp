@@ -59,33 +59,41 @@ int main(int argc, char** argv) {
   int runs = 200;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a.rfind("--root=", 0) == 0) root = a.substr(7);
-    else if (a.rfind("--runs=", 0) == 0) runs = std::atoi(a.c_str() + 7);
-    else script = a;
+    if (a.rfind("--root=", 0) == 0)
+      root = a.substr(7);
+    else if (a.rfind("--runs=", 0) == 0)
+      runs = std::atoi(a.c_str() + 7);
+    else
+      script = a;
   }
-  const fs::path dir = fs::temp_directory_path() / ("sortie-bench-campaign-" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("sortie-bench-campaign-" + std::to_string(getpid()));
   fs::create_directories(dir);
   const fs::path campaign = dir / "bench.xml";
-  std::ofstream(campaign) << "<?xml version=\"1.0\"?>\n<campaign name=\"bench\">\n  <script root=\""
-                          << fs::absolute(root).string() << "\" file=\"" << script << "\"/>\n"
-                          << "  <runs>" << runs << "</runs>\n  <seed>1</seed>\n  <sampler>lhs</sampler>\n"
-                          << "  <model_dispersions>false</model_dispersions>\n  <dispersions>\n"
-                          << "    <dispersion property=\"ic/psi-true-deg\" distribution=\"normal\" sigma=\"1\" reference=\"offset\"/>\n"
-                          << "  </dispersions>\n  <metrics>\n"
-                          << "    <metric name=\"h_max\" kind=\"max\"><property>position/h-sl-ft</property></metric>\n"
-                          << "    <metric name=\"t_end\" kind=\"final\"><property>simulation/sim-time-sec</property></metric>\n"
-                          << "  </metrics>\n</campaign>\n";
+  std::ofstream(campaign)
+      << "<?xml version=\"1.0\"?>\n<campaign name=\"bench\">\n  <script root=\""
+      << fs::absolute(root).string() << "\" file=\"" << script << "\"/>\n"
+      << "  <runs>" << runs << "</runs>\n  <seed>1</seed>\n  <sampler>lhs</sampler>\n"
+      << "  <model_dispersions>false</model_dispersions>\n  <dispersions>\n"
+      << "    <dispersion property=\"ic/psi-true-deg\" distribution=\"normal\" sigma=\"1\" "
+         "reference=\"offset\"/>\n"
+      << "  </dispersions>\n  <metrics>\n"
+      << "    <metric name=\"h_max\" kind=\"max\"><property>position/h-sl-ft</property></metric>\n"
+      << "    <metric name=\"t_end\" "
+         "kind=\"final\"><property>simulation/sim-time-sec</property></metric>\n"
+      << "  </metrics>\n</campaign>\n";
   std::printf("command: %s --root=%s --runs=%d %s\n", argv[0], root.c_str(), runs, script.c_str());
   try {
     const Figure one = measure(campaign, dir, 1, runs);
     const Figure two = measure(campaign, dir, 2, runs);
-    std::printf("1 worker : %7.2f runs/s wall, %7.2f runs per CPU-second (%d/%d runs ok)\n", one.wall_rate,
-                one.cpu_rate, one.ok, runs);
-    std::printf("2 workers: %7.2f runs/s wall, %7.2f runs per CPU-second (%d/%d runs ok)\n", two.wall_rate,
-                two.cpu_rate, two.ok, runs);
-    std::printf("per core vs JSBSim's 2.6 runs/s: %.1fx (wall, 1 worker), %.1fx (CPU)\n", one.wall_rate / 2.6,
-                one.cpu_rate / 2.6);
-    std::printf("parallel efficiency on 2 workers: %.0f%% (wall)\n", 100.0 * two.wall_rate / (2.0 * one.wall_rate));
+    std::printf("1 worker : %7.2f runs/s wall, %7.2f runs per CPU-second (%d/%d runs ok)\n",
+                one.wall_rate, one.cpu_rate, one.ok, runs);
+    std::printf("2 workers: %7.2f runs/s wall, %7.2f runs per CPU-second (%d/%d runs ok)\n",
+                two.wall_rate, two.cpu_rate, two.ok, runs);
+    std::printf("per core vs JSBSim's 2.6 runs/s: %.1fx (wall, 1 worker), %.1fx (CPU)\n",
+                one.wall_rate / 2.6, one.cpu_rate / 2.6);
+    std::printf("parallel efficiency on 2 workers: %.0f%% (wall)\n",
+                100.0 * two.wall_rate / (2.0 * one.wall_rate));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_campaign: %s\n", e.what());
     return 1;

@@ -27,9 +27,13 @@ std::string sha256_hex(const std::string& data) {
   return hex;
 }
 
-Sha256::Sha256() : ctx_(EVP_MD_CTX_new()) { EVP_DigestInit_ex(static_cast<EVP_MD_CTX*>(ctx_), EVP_sha256(), nullptr); }
+Sha256::Sha256() : ctx_(EVP_MD_CTX_new()) {
+  EVP_DigestInit_ex(static_cast<EVP_MD_CTX*>(ctx_), EVP_sha256(), nullptr);
+}
 Sha256::~Sha256() { EVP_MD_CTX_free(static_cast<EVP_MD_CTX*>(ctx_)); }
-void Sha256::update(const char* data, std::size_t n) { EVP_DigestUpdate(static_cast<EVP_MD_CTX*>(ctx_), data, n); }
+void Sha256::update(const char* data, std::size_t n) {
+  EVP_DigestUpdate(static_cast<EVP_MD_CTX*>(ctx_), data, n);
+}
 std::string Sha256::hex() {
   unsigned char md[EVP_MAX_MD_SIZE];
   unsigned int n = 0;
@@ -90,7 +94,8 @@ void write_tables(hid_t f, const ArchiveHeader& h) {
   }
   {
     Handle g = h5::group(f, "samples", true);
-    h5::write_array(g, "values", H5T_NATIVE_DOUBLE, h.samples.data(), runs, h.param_names.size(), false);
+    h5::write_array(g, "values", H5T_NATIVE_DOUBLE, h.samples.data(), runs, h.param_names.size(),
+                    false);
     h5::write_strings(g, "names", h.param_names);
     h5::write_strings(g, "units", h.param_units);
     h5::write_strings(g, "origins", h.param_origins);
@@ -107,7 +112,8 @@ void write_tables(hid_t f, const ArchiveHeader& h) {
   }
   {
     Handle g = h5::group(f, "metrics", true);
-    const std::vector<double> m(runs * h.metric_names.size(), std::numeric_limits<double>::quiet_NaN());
+    const std::vector<double> m(runs * h.metric_names.size(),
+                                std::numeric_limits<double>::quiet_NaN());
     h5::write_array(g, "values", H5T_NATIVE_DOUBLE, m.data(), runs, h.metric_names.size(), false);
     h5::write_strings(g, "names", h.metric_names);
     h5::write_strings(g, "units", h.metric_units);
@@ -125,7 +131,9 @@ void write_tables(hid_t f, const ArchiveHeader& h) {
 ArchiveWriter ArchiveWriter::create(const std::filesystem::path& file, const ArchiveHeader& h) {
   ArchiveWriter w;
   Handle fapl(h5::check(H5Pcreate(H5P_FILE_ACCESS), "H5Pcreate"), H5Pclose);
-  w.impl_->file = Handle(h5::check(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl), ("creating " + file.string()).c_str()), H5Fclose);
+  w.impl_->file = Handle(h5::check(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl),
+                                   ("creating " + file.string()).c_str()),
+                         H5Fclose);
   w.impl_->runs = h.runs;
   w.impl_->n_metrics = h.metric_names.size();
   {
@@ -140,7 +148,9 @@ ArchiveWriter ArchiveWriter::create(const std::filesystem::path& file, const Arc
 
 ArchiveWriter ArchiveWriter::open(const std::filesystem::path& file) {
   ArchiveWriter w;
-  w.impl_->file = Handle(h5::check(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), ("opening " + file.string()).c_str()), H5Fclose);
+  w.impl_->file = Handle(h5::check(H5Fopen(file.c_str(), H5F_ACC_RDWR, H5P_DEFAULT),
+                                   ("opening " + file.string()).c_str()),
+                         H5Fclose);
   Handle g = h5::group(w.impl_->file, "runs", false);
   w.impl_->runs = static_cast<int>(h5::dims(g, "status").at(0));
   Handle m = h5::group(w.impl_->file, "metrics", false);
@@ -164,12 +174,14 @@ void ArchiveWriter::write_run(int k, const RunResult& r) {
     if (h5::exists(g, name.c_str())) H5Ldelete(g, name.c_str(), H5P_DEFAULT);
     if (r.frames > 0) {
       const hsize_t cols = r.series.size() / static_cast<std::size_t>(r.frames);
-      h5::write_array(g, name.c_str(), H5T_NATIVE_DOUBLE, r.series.data(), static_cast<hsize_t>(r.frames), cols, true);
+      h5::write_array(g, name.c_str(), H5T_NATIVE_DOUBLE, r.series.data(),
+                      static_cast<hsize_t>(r.frames), cols, true);
     }
   }
   {
     Handle g = h5::group(f, "metrics", false);
-    if (impl_->n_metrics) h5::write_row(g, "values", H5T_NATIVE_DOUBLE, r.metrics.data(), row, impl_->n_metrics);
+    if (impl_->n_metrics)
+      h5::write_row(g, "values", H5T_NATIVE_DOUBLE, r.metrics.data(), row, impl_->n_metrics);
   }
   Handle g = h5::group(f, "runs", false);
   h5::write_string_at(g, "message", row, r.message);
@@ -188,7 +200,9 @@ void ArchiveWriter::set_provenance(const std::string& key, const std::string& va
 
 ArchiveContents read_archive(const std::filesystem::path& file) {
   ArchiveContents c;
-  Handle f(h5::check(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), ("opening " + file.string()).c_str()), H5Fclose);
+  Handle f(h5::check(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT),
+                     ("opening " + file.string()).c_str()),
+           H5Fclose);
   {
     Handle g = h5::group(f, "provenance", false);
     for (const auto& n : h5::attr_names(g)) c.provenance[n] = h5::read_attr_string(g, n.c_str());
@@ -252,7 +266,8 @@ ArchiveContents read_archive(const std::filesystem::path& file) {
 }
 
 std::vector<double> read_timeseries(const std::filesystem::path& file, int k, int& frames) {
-  Handle f(h5::check(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "opening archive"), H5Fclose);
+  Handle f(h5::check(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "opening archive"),
+           H5Fclose);
   Handle g = h5::group(f, "timeseries", false);
   const std::string name = timeseries_name(k);
   frames = 0;

@@ -23,9 +23,9 @@ enum class DistKind {
 
 struct Distribution {
   DistKind kind = DistKind::kNormal;
-  double mean = 0.0;          // normal family: mean; lognormal: median
-  double sigma = 0.0;         // sd (lognormal: of ln x; uniformsigned: half-width)
-  double lo = 0.0, hi = 0.0;  // uniform bounds, truncation bounds
+  double mean = 0.0;                    // normal family: mean; lognormal: median
+  double sigma = 0.0;                   // sd (lognormal: of ln x; uniformsigned: half-width)
+  double lo = 0.0, hi = 0.0;            // uniform bounds, truncation bounds
   std::vector<double> values, weights;  // discrete (weights sum to 1)
 
   // Value from a standard normal z; exact for kNormal/kLogNormal/kGaussianSigned, through

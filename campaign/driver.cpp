@@ -133,8 +133,9 @@ ArchiveHeader make_header(const CampaignOptions& o, const CampaignSpec& spec, co
   return h;
 }
 
-void run_openmp(const CampaignSpec& spec, int jobs, Worker& first, const std::vector<double>& values,
-                const std::vector<int>& pending, ArchiveWriter& writer, Progress& progress) {
+void run_openmp(const CampaignSpec& spec, int jobs, Worker& first,
+                const std::vector<double>& values, const std::vector<int>& pending,
+                ArchiveWriter& writer, Progress& progress) {
   const std::size_t n = first.parameters().size();
   std::atomic<std::size_t> next{0};
   std::string error;
@@ -153,7 +154,7 @@ void run_openmp(const CampaignSpec& spec, int jobs, Worker& first, const std::ve
         w = nullptr;
       }
     }
-    for (;w;) {
+    for (; w;) {
       const std::size_t i = next++;
       if (i >= pending.size()) break;
       const int k = pending[i];
@@ -187,7 +188,9 @@ CampaignSummary run_campaign(const CampaignOptions& o) {
     spec = load_spec(o);
     if (!o.resume.empty()) spec.runs = read_archive(o.resume).runs;
     worker.emplace(spec);
-    sum.archive = !o.resume.empty() ? o.resume : !o.output.empty() ? o.output : fs::path(spec.name + ".h5");
+    sum.archive = !o.resume.empty()   ? o.resume
+                  : !o.output.empty() ? o.output
+                                      : fs::path(spec.name + ".h5");
   } catch (const std::exception& e) {
     if (!mpi) throw;
     failure = e.what();
@@ -199,8 +202,10 @@ CampaignSummary run_campaign(const CampaignOptions& o) {
       writer.emplace(ArchiveWriter::open(o.resume));
       const ArchiveContents c = read_archive(o.resume);
       if (c.campaign_text != spec.text)
-        throw LoadError({o.file.string(), 0}, "--resume: the archive holds a different campaign definition");
-      if (c.samples != values) throw LoadError({o.file.string(), 0}, "--resume: samples differ from the archive's");
+        throw LoadError({o.file.string(), 0},
+                        "--resume: the archive holds a different campaign definition");
+      if (c.samples != values)
+        throw LoadError({o.file.string(), 0}, "--resume: samples differ from the archive's");
       const std::vector<int> st = writer->statuses();
       for (int k = 0; k < spec.runs; ++k)
         if (st[k] == kPending) pending.push_back(k);
@@ -222,8 +227,9 @@ CampaignSummary run_campaign(const CampaignOptions& o) {
   progress.finish();
   if (ctx.rank == 0) {
     writer->set_provenance("end_time", utc_now());
-    writer->set_provenance(o.resume.empty() ? "execution" : "resume_execution",
-                           mpi ? "mpi ranks " + std::to_string(ctx.size) : "openmp threads " + std::to_string(o.jobs));
+    writer->set_provenance(
+        o.resume.empty() ? "execution" : "resume_execution",
+        mpi ? "mpi ranks " + std::to_string(ctx.size) : "openmp threads " + std::to_string(o.jobs));
   }
   if (mpi) mpi_finalize();
   sum.runs = spec.runs;

@@ -12,13 +12,13 @@ namespace sortie::campaign {
 
 struct CampaignOptions {
   std::filesystem::path file;
-  int jobs = 1;                        // OpenMP threads (one worker each)
-  std::optional<int> runs;             // overrides <runs>
+  int jobs = 1;                               // OpenMP threads (one worker each)
+  std::optional<int> runs;                    // overrides <runs>
   std::optional<std::filesystem::path> root;  // overrides the campaign file's root
-  std::filesystem::path output;        // default: "<campaign name>.h5" in the current directory
-  std::filesystem::path resume;        // finish this archive instead of starting a new one
+  std::filesystem::path output;  // default: "<campaign name>.h5" in the current directory
+  std::filesystem::path resume;  // finish this archive instead of starting a new one
   std::vector<std::pair<std::string, std::string>> provenance;  // sortie_version, git_commit, ...
-  bool progress = true;                // progress line on stderr when it is a terminal
+  bool progress = true;  // progress line on stderr when it is a terminal
 };
 
 struct CampaignSummary {
@@ -45,8 +45,8 @@ ReplayReport replay_run(const std::filesystem::path& archive, int k, const std::
 // Write a standalone deck for run k into `dir` (model files with run k's init-file values,
 // run.sh with the `sortie run` command and its --property values, campaign_output.xml recording
 // the campaign's channels). Returns the command line (relative to `dir`).
-std::string export_run(const std::filesystem::path& archive, int k, const std::filesystem::path& dir,
-                       const std::string& sortie_exe);
+std::string export_run(const std::filesystem::path& archive, int k,
+                       const std::filesystem::path& dir, const std::string& sortie_exe);
 
 // SHA-256 of a file's bytes (the executable, for provenance).
 std::string file_sha256(const std::filesystem::path& file);

@@ -41,7 +41,8 @@ MpiContext mpi_init();
 void mpi_finalize();
 void mpi_abort_if_failed(bool ok, const std::string& message);
 void mpi_run(const MpiContext& ctx, Worker& w, const std::vector<double>& values, int nparams,
-             const std::vector<int>& pending, const std::function<void(int, const RunResult&)>& write);
+             const std::vector<int>& pending,
+             const std::function<void(int, const RunResult&)>& write);
 std::string mpi_library_version();
 
 }  // namespace sortie::campaign

@@ -45,7 +45,9 @@ Handle simple_space(int rank, const hsize_t* d) {
 }  // namespace
 
 Handle group(hid_t parent, const char* name, bool create) {
-  if (create) return Handle(check(H5Gcreate2(parent, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name), H5Gclose);
+  if (create)
+    return Handle(check(H5Gcreate2(parent, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name),
+                  H5Gclose);
   return Handle(check(H5Gopen2(parent, name, H5P_DEFAULT), name), H5Gclose);
 }
 
@@ -61,14 +63,16 @@ void attr_string(hid_t obj, const char* name, const std::string& value) {
 void attr_u64(hid_t obj, const char* name, std::uint64_t value) {
   if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
   Handle s = scalar_space();
-  Handle a(check(H5Acreate2(obj, name, H5T_STD_U64LE, s, H5P_DEFAULT, H5P_DEFAULT), name), H5Aclose);
+  Handle a(check(H5Acreate2(obj, name, H5T_STD_U64LE, s, H5P_DEFAULT, H5P_DEFAULT), name),
+           H5Aclose);
   check_err(H5Awrite(a, H5T_NATIVE_UINT64, &value), name);
 }
 
 void attr_i64(hid_t obj, const char* name, std::int64_t value) {
   if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
   Handle s = scalar_space();
-  Handle a(check(H5Acreate2(obj, name, H5T_STD_I64LE, s, H5P_DEFAULT, H5P_DEFAULT), name), H5Aclose);
+  Handle a(check(H5Acreate2(obj, name, H5T_STD_I64LE, s, H5P_DEFAULT, H5P_DEFAULT), name),
+           H5Aclose);
   check_err(H5Awrite(a, H5T_NATIVE_INT64, &value), name);
 }
 
@@ -107,7 +111,8 @@ void write_strings(hid_t parent, const char* name, const std::vector<std::string
   Handle t = vlen_string_type();
   const hsize_t n = s.size();
   Handle sp = simple_space(1, &n);
-  Handle d(check(H5Dcreate2(parent, name, t, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name), H5Dclose);
+  Handle d(check(H5Dcreate2(parent, name, t, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name),
+           H5Dclose);
   std::vector<const char*> p;
   for (const auto& x : s) p.push_back(x.c_str());
   if (n) check_err(H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data()), name);
@@ -116,7 +121,8 @@ void write_strings(hid_t parent, const char* name, const std::vector<std::string
 void write_string_scalar(hid_t parent, const char* name, const std::string& s) {
   Handle t = vlen_string_type();
   Handle sp = scalar_space();
-  Handle d(check(H5Dcreate2(parent, name, t, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name), H5Dclose);
+  Handle d(check(H5Dcreate2(parent, name, t, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name),
+           H5Dclose);
   const char* p = s.c_str();
   check_err(H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, &p), name);
 }
@@ -166,14 +172,16 @@ void write_array(hid_t parent, const char* name, hid_t type, const void* data, h
     check_err(H5Pset_shuffle(plist), "H5Pset_shuffle");
     check_err(H5Pset_deflate(plist, 4), "H5Pset_deflate");
   }
-  hid_t file_type = type == H5T_NATIVE_DOUBLE ? H5T_IEEE_F64LE
+  hid_t file_type = type == H5T_NATIVE_DOUBLE  ? H5T_IEEE_F64LE
                     : type == H5T_NATIVE_INT32 ? H5T_STD_I32LE
                                                : H5T_STD_U64LE;
-  Handle d(check(H5Dcreate2(parent, name, file_type, sp, H5P_DEFAULT, plist, H5P_DEFAULT), name), H5Dclose);
+  Handle d(check(H5Dcreate2(parent, name, file_type, sp, H5P_DEFAULT, plist, H5P_DEFAULT), name),
+           H5Dclose);
   if (rows && data) check_err(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
 }
 
-void write_row(hid_t parent, const char* name, hid_t type, const void* data, hsize_t row, hsize_t cols) {
+void write_row(hid_t parent, const char* name, hid_t type, const void* data, hsize_t row,
+               hsize_t cols) {
   Handle d(check(H5Dopen2(parent, name, H5P_DEFAULT), name), H5Dclose);
   Handle fs(check(H5Dget_space(d), name), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(fs);

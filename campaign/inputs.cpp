@@ -11,9 +11,15 @@ namespace {
 // The folders JSBSim searches for file= references (FGFDMExec, FGPropulsion, FGModel).
 std::vector<fs::path> search_dirs(const fs::path& root, const fs::path& aircraft_dir,
                                   const fs::path& referrer) {
-  return {referrer.parent_path(), aircraft_dir,          aircraft_dir / "Systems",
-          aircraft_dir / "systems", aircraft_dir / "Engines", aircraft_dir / "engine",
-          root / "engine",         root / "systems",      root};
+  return {referrer.parent_path(),
+          aircraft_dir,
+          aircraft_dir / "Systems",
+          aircraft_dir / "systems",
+          aircraft_dir / "Engines",
+          aircraft_dir / "engine",
+          root / "engine",
+          root / "systems",
+          root};
 }
 
 std::optional<fs::path> resolve(const std::string& name, const std::vector<fs::path>& dirs) {

@@ -78,7 +78,8 @@ void coordinate(const MpiContext& ctx, const std::vector<int>& pending,
     int bytes = 0;
     MPI_Get_count(&st, MPI_CHAR, &bytes);
     std::vector<char> buf(static_cast<std::size_t>(bytes));
-    MPI_Recv(buf.data(), bytes, MPI_CHAR, st.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    MPI_Recv(buf.data(), bytes, MPI_CHAR, st.MPI_SOURCE, kTagResult, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
     int k = next < pending.size() ? pending[next++] : -1;
     MPI_Send(&k, 1, MPI_INT, st.MPI_SOURCE, kTagWork, MPI_COMM_WORLD);
     if (k < 0) --active;
@@ -126,7 +127,8 @@ void mpi_abort_if_failed(bool ok, const std::string& message) {
 }
 
 void mpi_run(const MpiContext& ctx, Worker& w, const std::vector<double>& values, int nparams,
-             const std::vector<int>& pending, const std::function<void(int, const RunResult&)>& write) {
+             const std::vector<int>& pending,
+             const std::function<void(int, const RunResult&)>& write) {
   if (ctx.size == 1) {
     for (int k : pending) write(k, w.run(k, row(values, nparams, k)));
     return;

@@ -47,21 +47,23 @@ CampaignSpec rebuild(const ArchiveContents& c, const fs::path& dir) {
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 std::vector<double> row(const std::vector<double>& t, std::size_t n, int k) {
-  return {t.begin() + static_cast<std::ptrdiff_t>(k * n), t.begin() + static_cast<std::ptrdiff_t>((k + 1) * n)};
+  return {t.begin() + static_cast<std::ptrdiff_t>(k * n),
+          t.begin() + static_cast<std::ptrdiff_t>((k + 1) * n)};
 }
 
-void compare(ReplayReport& rep, const char* what, const std::vector<double>& a, const std::vector<double>& b,
-             const std::vector<std::string>& names) {
+void compare(ReplayReport& rep, const char* what, const std::vector<double>& a,
+             const std::vector<double>& b, const std::vector<std::string>& names) {
   if (a.size() != b.size()) {
-    rep.differences.push_back(std::string(what) + ": " + std::to_string(a.size()) + " values recorded, " +
-                              std::to_string(b.size()) + " replayed");
+    rep.differences.push_back(std::string(what) + ": " + std::to_string(a.size()) +
+                              " values recorded, " + std::to_string(b.size()) + " replayed");
     return;
   }
   for (std::size_t i = 0; i < a.size(); ++i)
     if (!same_bits(a[i], b[i])) {
       const std::string n = names.empty() ? std::to_string(i) : names[i % names.size()];
       char buf[160];
-      std::snprintf(buf, sizeof buf, "%s[%zu] (%s): recorded %.17g, replayed %.17g", what, i, n.c_str(), a[i], b[i]);
+      std::snprintf(buf, sizeof buf, "%s[%zu] (%s): recorded %.17g, replayed %.17g", what, i,
+                    n.c_str(), a[i], b[i]);
       rep.differences.push_back(buf);
       if (rep.differences.size() > 20) return;
     }
@@ -72,26 +74,34 @@ void compare(ReplayReport& rep, const char* what, const std::vector<double>& a, 
 ReplayReport replay_run(const fs::path& archive, int k, const std::string& exe_sha256) {
   ReplayReport rep;
   const ArchiveContents c = read_archive(archive);
-  if (k < 0 || k >= c.runs) throw std::runtime_error("run " + std::to_string(k) + " is not in the archive");
-  if (c.status[k] == kPending) throw std::runtime_error("run " + std::to_string(k) + " was never run");
+  if (k < 0 || k >= c.runs)
+    throw std::runtime_error("run " + std::to_string(k) + " is not in the archive");
+  if (c.status[k] == kPending)
+    throw std::runtime_error("run " + std::to_string(k) + " was never run");
   if (c.provenance.count("executable_sha256") && c.provenance.at("executable_sha256") != exe_sha256)
-    rep.warnings.push_back("this executable differs from the one that wrote the archive (sha256 " +
-                           c.provenance.at("executable_sha256") + ", commit " +
-                           (c.provenance.count("git_commit") ? c.provenance.at("git_commit") : "?") + ")");
+    rep.warnings.push_back(
+        "this executable differs from the one that wrote the archive (sha256 " +
+        c.provenance.at("executable_sha256") + ", commit " +
+        (c.provenance.count("git_commit") ? c.provenance.at("git_commit") : "?") + ")");
   const fs::path dir = make_temp_dir();
   const CampaignSpec spec = rebuild(c, dir);
   Worker w(spec);
   const std::size_t n = c.param_names.size();
-  if (w.parameters().size() != n) throw std::runtime_error("the rebuilt campaign has a different parameter count");
+  if (w.parameters().size() != n)
+    throw std::runtime_error("the rebuilt campaign has a different parameter count");
   const std::vector<double> recorded = row(c.samples, n, k);
-  compare(rep, "samples (regenerated)", recorded, w.values_from_sample(w.make_sampler().sample(k)), c.param_names);
+  compare(rep, "samples (regenerated)", recorded, w.values_from_sample(w.make_sampler().sample(k)),
+          c.param_names);
   const RunResult r = w.run(k, recorded);
   rep.status = r.status;
   rep.message = r.message;
   if (r.status != c.status[k])
-    rep.differences.push_back("status: recorded " + std::to_string(c.status[k]) + ", replayed " + std::to_string(r.status));
+    rep.differences.push_back("status: recorded " + std::to_string(c.status[k]) + ", replayed " +
+                              std::to_string(r.status));
   if (r.seed != c.run_seed[k]) rep.differences.push_back("seed differs");
-  if (r.message != c.message[k]) rep.differences.push_back("message: recorded \"" + c.message[k] + "\", replayed \"" + r.message + "\"");
+  if (r.message != c.message[k])
+    rep.differences.push_back("message: recorded \"" + c.message[k] + "\", replayed \"" +
+                              r.message + "\"");
   compare(rep, "metrics", row(c.metrics, c.metric_names.size(), k), r.metrics, c.metric_names);
   int frames = 0;
   const std::vector<double> ts = read_timeseries(archive, k, frames);
@@ -104,9 +114,11 @@ ReplayReport replay_run(const fs::path& archive, int k, const std::string& exe_s
   return rep;
 }
 
-std::string export_run(const fs::path& archive, int k, const fs::path& dir, const std::string& sortie_exe) {
+std::string export_run(const fs::path& archive, int k, const fs::path& dir,
+                       const std::string& sortie_exe) {
   const ArchiveContents c = read_archive(archive);
-  if (k < 0 || k >= c.runs) throw std::runtime_error("run " + std::to_string(k) + " is not in the archive");
+  if (k < 0 || k >= c.runs)
+    throw std::runtime_error("run " + std::to_string(k) + " is not in the archive");
   const fs::path tmp = make_temp_dir();
   const CampaignSpec spec = rebuild(c, tmp);
   Worker w(spec);
@@ -137,12 +149,14 @@ std::string export_run(const fs::path& archive, int k, const fs::path& dir, cons
     t.replace(open, close - open, std::string(" ") + v + " ");
   }
   for (const auto& [rel, text] : texts) write_file(dir / rel, text);
-  std::string out = "<?xml version=\"1.0\"?>\n<output name=\"run_" + std::to_string(k) + ".csv\" type=\"CSV\" rate=\"" +
+  std::string out = "<?xml version=\"1.0\"?>\n<output name=\"run_" + std::to_string(k) +
+                    ".csv\" type=\"CSV\" rate=\"" +
                     std::to_string(spec.record.rate_hz > 0 ? spec.record.rate_hz : 1.0) + "\">\n";
   for (const auto& ch : c.channel_names) out += "  <property> " + ch + " </property>\n";
   out += "</output>\n";
   write_file(dir / "campaign_output.xml", out);
-  std::string cmd = sortie_exe + " run --root=." + (spec.script.empty() ? "" : " --script=" + spec.script.string()) +
+  std::string cmd = sortie_exe + " run --root=." +
+                    (spec.script.empty() ? "" : " --script=" + spec.script.string()) +
                     (spec.aircraft.empty() ? "" : " --aircraft=" + spec.aircraft) +
                     (spec.initfile.empty() ? "" : " --initfile=" + spec.initfile);
   char b[64];
@@ -156,8 +170,10 @@ std::string export_run(const fs::path& archive, int k, const fs::path& dir, cons
   }
   cmd += " --logdirectivefile=campaign_output.xml --output-dir=." + props;
   write_file(dir / "run.sh", "#!/bin/sh\n# Run " + std::to_string(k) + " of campaign " + c.name +
-                                 " (exported by sortie export)\ncd \"$(dirname \"$0\")\" && exec " + cmd + "\n");
-  fs::permissions(dir / "run.sh", fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
+                                 " (exported by sortie export)\ncd \"$(dirname \"$0\")\" && exec " +
+                                 cmd + "\n");
+  fs::permissions(dir / "run.sh",
+                  fs::perms::owner_exec | fs::perms::group_exec | fs::perms::others_exec,
                   fs::perm_options::add);
   std::error_code ec;
   fs::remove_all(tmp, ec);

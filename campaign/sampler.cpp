@@ -75,9 +75,12 @@ std::vector<std::uint32_t> permutation(std::uint64_t seed, int dim, int n) {
 
 const char* to_string(SamplerKind k) {
   switch (k) {
-    case SamplerKind::kRandom: return "random";
-    case SamplerKind::kLhs: return "lhs";
-    case SamplerKind::kSobol: return "sobol";
+    case SamplerKind::kRandom:
+      return "random";
+    case SamplerKind::kLhs:
+      return "lhs";
+    case SamplerKind::kSobol:
+      return "sobol";
   }
   return "?";
 }
@@ -118,9 +121,15 @@ std::vector<double> Sampler::uniforms(int run) const {
   for (int j = 0; j < n; ++j) {
     RngStream rng{key, static_cast<std::uint64_t>(j)};
     switch (kind_) {
-      case SamplerKind::kRandom: u[j] = rng.uniform(); break;
-      case SamplerKind::kLhs: u[j] = (lhs_[j][run] + rng.uniform()) / runs_; break;
-      case SamplerKind::kSobol: u[j] = sobol(run, j); break;
+      case SamplerKind::kRandom:
+        u[j] = rng.uniform();
+        break;
+      case SamplerKind::kLhs:
+        u[j] = (lhs_[j][run] + rng.uniform()) / runs_;
+        break;
+      case SamplerKind::kSobol:
+        u[j] = sobol(run, j);
+        break;
     }
   }
   return u;

@@ -42,8 +42,8 @@ class Sampler {
   int runs_;
   std::vector<Distribution> dists_;
   std::vector<CorrelatedGroup> groups_;
-  std::vector<int> group_of_;                    // per parameter: group index or -1
-  std::vector<std::vector<std::uint32_t>> lhs_;  // per dimension: stratum of each run
+  std::vector<int> group_of_;                        // per parameter: group index or -1
+  std::vector<std::vector<std::uint32_t>> lhs_;      // per dimension: stratum of each run
   std::vector<std::vector<std::uint32_t>> sobol_v_;  // per dimension: 32 direction numbers
   std::vector<std::uint32_t> sobol_shift_;
 };

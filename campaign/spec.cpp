@@ -71,7 +71,8 @@ Distribution parse_distribution(const Element& el, bool& mean_given) {
   if (needs_sigma && !(d.sigma >= 0.0)) el.fail("sigma must not be negative");
   if ((d.kind == DistKind::kUniform || d.kind == DistKind::kTruncNormal) && !(d.lo <= d.hi))
     el.fail("min must not exceed max");
-  if (d.kind == DistKind::kTruncNormal && !(d.sigma > 0.0)) el.fail("truncated_normal needs sigma > 0");
+  if (d.kind == DistKind::kTruncNormal && !(d.sigma > 0.0))
+    el.fail("truncated_normal needs sigma > 0");
   return d;
 }
 
@@ -84,10 +85,14 @@ DispersionSpec parse_dispersion(const Element& el) {
   s.unit = el.attr_or("unit", "");
   s.dist = parse_distribution(el, s.mean_given);
   const std::string ref = el.attr_or("reference", "absolute");
-  if (ref == "absolute") s.reference = Reference::kAbsolute;
-  else if (ref == "relative") s.reference = Reference::kRelative;
-  else if (ref == "offset") s.reference = Reference::kOffset;
-  else el.fail("reference= must be absolute, relative or offset");
+  if (ref == "absolute")
+    s.reference = Reference::kAbsolute;
+  else if (ref == "relative")
+    s.reference = Reference::kRelative;
+  else if (ref == "offset")
+    s.reference = Reference::kOffset;
+  else
+    el.fail("reference= must be absolute, relative or offset");
   return s;
 }
 
@@ -122,12 +127,18 @@ MetricSpec parse_metric(const Element& el) {
   if (m.name.empty()) el.fail("<metric> needs name=");
   m.unit = el.attr_or("unit", "");
   const std::string kind = el.attr_or("kind", "final");
-  if (kind == "final") m.kind = MetricKind::kFinal;
-  else if (kind == "min") m.kind = MetricKind::kMin;
-  else if (kind == "max") m.kind = MetricKind::kMax;
-  else if (kind == "at_event") m.kind = MetricKind::kAtEvent;
-  else if (kind == "time_of_event") m.kind = MetricKind::kTimeOfEvent;
-  else el.fail("kind= must be final, min, max, at_event or time_of_event");
+  if (kind == "final")
+    m.kind = MetricKind::kFinal;
+  else if (kind == "min")
+    m.kind = MetricKind::kMin;
+  else if (kind == "max")
+    m.kind = MetricKind::kMax;
+  else if (kind == "at_event")
+    m.kind = MetricKind::kAtEvent;
+  else if (kind == "time_of_event")
+    m.kind = MetricKind::kTimeOfEvent;
+  else
+    el.fail("kind= must be final, min, max, at_event or time_of_event");
   m.value = el.child("property") ? el.child("property") : el.child("function");
   if (!m.value && m.kind != MetricKind::kTimeOfEvent)
     el.fail("<metric> needs a <property> or a <function>");
@@ -178,10 +189,14 @@ void parse_settings(const Element& root, CampaignSpec& s) {
   }
   if (const Element* e = root.child("sampler")) {
     const std::string t = e->trimmed_text();
-    if (t == "random") s.sampler = SamplerKind::kRandom;
-    else if (t == "lhs") s.sampler = SamplerKind::kLhs;
-    else if (t == "sobol") s.sampler = SamplerKind::kSobol;
-    else e->fail("<sampler> must be random, lhs or sobol");
+    if (t == "random")
+      s.sampler = SamplerKind::kRandom;
+    else if (t == "lhs")
+      s.sampler = SamplerKind::kLhs;
+    else if (t == "sobol")
+      s.sampler = SamplerKind::kSobol;
+    else
+      e->fail("<sampler> must be random, lhs or sobol");
   }
   if (const Element* e = root.child("time_limit")) {
     s.wall_time_limit_s = e->number();  // [s]

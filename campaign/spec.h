@@ -46,7 +46,7 @@ struct MetricSpec {
 
 struct CriterionSpec {
   std::string name;
-  bool always = false;               // true: must hold at every frame; false: at the end
+  bool always = false;  // true: must hold at every frame; false: at the end
   const Element* condition = nullptr;
   SourceLoc loc;
 };
@@ -71,14 +71,14 @@ struct CampaignSpec {
   int runs = 1;
   std::uint64_t seed = 0;
   SamplerKind sampler = SamplerKind::kRandom;
-  bool model_dispersions = true;       // honour dispersion= attributes in the model files
-  double wall_time_limit_s = 0.0;      // 0: none
+  bool model_dispersions = true;   // honour dispersion= attributes in the model files
+  double wall_time_limit_s = 0.0;  // 0: none
   std::vector<DispersionSpec> dispersions;
   std::vector<CorrelationSpec> correlations;
   RecordSpec record;
   std::vector<MetricSpec> metrics;
   std::vector<CriterionSpec> criteria;
-  std::vector<const Element*> stops;   // condition elements: the run ends (ok) when one holds
+  std::vector<const Element*> stops;  // condition elements: the run ends (ok) when one holds
 };
 
 // Parse a campaign file, or its text (replay: the text stored in the archive, with the root

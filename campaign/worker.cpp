@@ -51,13 +51,16 @@ void setup_recording(Worker::Impl& w) {
   NameChecker nc(m.props);
   for (std::size_t i = 0; i < w.spec.record.properties.size(); ++i) {
     auto id = m.props.find(w.spec.record.properties[i]);
-    if (!id) throw LoadError(w.spec.record.locs[i], "unknown property \"" + w.spec.record.properties[i] + "\"");
+    if (!id)
+      throw LoadError(w.spec.record.locs[i],
+                      "unknown property \"" + w.spec.record.properties[i] + "\"");
     w.channels.push_back(Expr::property(*id));
     w.channel_names.push_back(w.spec.record.properties[i]);
   }
   if (w.spec.record.rate_hz > 0.0) {
     const double dt = w.initial.state.dt;
-    w.record_stride = std::max(1, static_cast<int>(std::lround(1.0 / (w.spec.record.rate_hz * dt))));
+    w.record_stride =
+        std::max(1, static_cast<int>(std::lround(1.0 / (w.spec.record.rate_hz * dt))));
   }
   for (const auto& ms : w.spec.metrics) {
     CompiledMetric cm{ms.kind, ms.value ? nc.value(*ms.value) : Expr(), std::nullopt};
@@ -126,7 +129,7 @@ namespace {
 struct Recorder {
   const Worker::Impl& w;
   RunResult& r;
-  std::vector<double> acc;      // running min/max/event values
+  std::vector<double> acc;  // running min/max/event values
   std::vector<char> event_seen;
   void start() {
     acc.assign(w.metrics.size(), kNaN);
@@ -142,11 +145,13 @@ struct Recorder {
     for (std::size_t i = 0; i < w.metrics.size(); ++i) {
       const CompiledMetric& m = w.metrics[i];
       switch (m.kind) {
-        case MetricKind::kFinal: break;
+        case MetricKind::kFinal:
+          break;
         case MetricKind::kMin:
         case MetricKind::kMax: {
           const double x = m.value.eval(v, rng);
-          if (std::isnan(acc[i]) || (m.kind == MetricKind::kMin ? x < acc[i] : x > acc[i])) acc[i] = x;
+          if (std::isnan(acc[i]) || (m.kind == MetricKind::kMin ? x < acc[i] : x > acc[i]))
+            acc[i] = x;
           break;
         }
         case MetricKind::kAtEvent:
@@ -161,7 +166,8 @@ struct Recorder {
   }
   void finish(const State& s, RngStream& rng) {
     for (std::size_t i = 0; i < w.metrics.size(); ++i)
-      if (w.metrics[i].kind == MetricKind::kFinal) acc[i] = w.metrics[i].value.eval(s.v.data(), rng);
+      if (w.metrics[i].kind == MetricKind::kFinal)
+        acc[i] = w.metrics[i].value.eval(s.v.data(), rng);
     r.metrics = acc;
   }
 };
@@ -172,7 +178,8 @@ std::string bad_mass(const Worker::Impl& w, const State& s) {
   const auto& v = s.v;
   if (!(v[w.mass] > 0.0)) return "mass is not positive (" + std::to_string(v[w.mass]) + " slug)";
   Eigen::Matrix3d J;
-  J << v[w.ixx], -v[w.ixy], -v[w.ixz], -v[w.ixy], v[w.iyy], -v[w.iyz], -v[w.ixz], -v[w.iyz], v[w.izz];
+  J << v[w.ixx], -v[w.ixy], -v[w.ixz], -v[w.ixy], v[w.iyy], -v[w.iyz], -v[w.ixz], -v[w.iyz],
+      v[w.izz];
   Eigen::LLT<Eigen::Matrix3d> llt(J);
   if (!J.allFinite() || llt.info() != Eigen::Success || !(llt.matrixL()(2, 2) > 0.0))
     return "inertia tensor is not positive definite (ixx " + std::to_string(v[w.ixx]) + ", iyy " +
@@ -202,9 +209,12 @@ void apply_values(Worker::Impl& w, const std::vector<double>& values) {
 int code_of(RunStatus s) {
   switch (s) {
     case RunStatus::kFinished:
-    case RunStatus::kTerminated: return kOk;
-    case RunStatus::kNonFinite: return kNonFinite;
-    case RunStatus::kUnsupported: return kError;
+    case RunStatus::kTerminated:
+      return kOk;
+    case RunStatus::kNonFinite:
+      return kNonFinite;
+    case RunStatus::kUnsupported:
+      return kError;
   }
   return kError;
 }
@@ -232,8 +242,10 @@ RunResult Worker::run(int index, const std::vector<double>& values) {
     apply_values(w, values);
     w.sim.run_ic();
     State& s = w.sim.state();
-    if (std::string why = bad_mass(w, s); !why.empty()) return finish(kError, "invalid mass properties at t = 0: " + why);
-    if (!(s.x.r_eci.allFinite() && s.x.v_eci.allFinite() && s.x.q_i2b.allFinite() && s.x.w_bi.allFinite()))
+    if (std::string why = bad_mass(w, s); !why.empty())
+      return finish(kError, "invalid mass properties at t = 0: " + why);
+    if (!(s.x.r_eci.allFinite() && s.x.v_eci.allFinite() && s.x.q_i2b.allFinite() &&
+          s.x.w_bi.allFinite()))
       return finish(kNonFinite, "initial state is non-finite");
     long frame = 0;
     rec.frame(s, frame, s.rng);
@@ -244,18 +256,22 @@ RunResult Worker::run(int index, const std::vector<double>& values) {
       rec.frame(s, frame, s.rng);
       for (std::size_t i = 0; i < w.criteria_always.size(); ++i)
         if (!w.criteria_always[i].eval(s.v.data()))
-          return finish(kCriterionFailed, "criterion \"" + w.criteria_always_names[i] + "\" failed at t = " + std::to_string(s.t) + " s");
+          return finish(kCriterionFailed, "criterion \"" + w.criteria_always_names[i] +
+                                              "\" failed at t = " + std::to_string(s.t) + " s");
       for (const auto& c : w.stops)
         if (c.eval(s.v.data())) going = false;
       if (w.spec.wall_time_limit_s > 0.0 && (frame & 63) == 0 &&
           std::chrono::duration<double>(Clock::now() - t0).count() > w.spec.wall_time_limit_s)
-        return finish(kTimeout, "wall-time limit of " + std::to_string(w.spec.wall_time_limit_s) + " s reached at t = " + std::to_string(s.t) + " s");
+        return finish(kTimeout, "wall-time limit of " + std::to_string(w.spec.wall_time_limit_s) +
+                                    " s reached at t = " + std::to_string(s.t) + " s");
     }
     const int code = code_of(w.sim.last_status());
     if (code != kOk) return finish(code, w.sim.status_message());
     for (std::size_t i = 0; i < w.criteria_end.size(); ++i)
       if (!w.criteria_end[i].eval(s.v.data()))
-        return finish(kCriterionFailed, "criterion \"" + w.criteria_end_names[i] + "\" failed at the end (t = " + std::to_string(s.t) + " s)");
+        return finish(kCriterionFailed, "criterion \"" + w.criteria_end_names[i] +
+                                            "\" failed at the end (t = " + std::to_string(s.t) +
+                                            " s)");
     return finish(kOk, "");
   } catch (const std::exception& e) {
     return finish(kError, std::string("exception: ") + e.what());

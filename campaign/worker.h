@@ -14,20 +14,27 @@
 namespace sortie::campaign {
 
 // Run status codes as stored in /runs/status.
-enum RunCode : int { kPending = 0, kOk = 1, kCriterionFailed = 2, kNonFinite = 3, kError = 4, kTimeout = 5 };
+enum RunCode : int {
+  kPending = 0,
+  kOk = 1,
+  kCriterionFailed = 2,
+  kNonFinite = 3,
+  kError = 4,
+  kTimeout = 5
+};
 
 // One column of the samples table.
 struct Parameter {
   enum class Target { kProperty, kIcElement };
   std::string name;
   std::string unit;
-  std::string origin;     // "file:line" of the definition
-  Distribution dist;      // what the sampler draws from
+  std::string origin;  // "file:line" of the definition
+  Distribution dist;   // what the sampler draws from
   Reference reference = Reference::kAbsolute;
   double nominal = 0.0;
   Target target = Target::kProperty;
-  int slot = -1;          // PropId (kProperty) or index of the init-file element (kIcElement)
-  int group = -1;         // correlation group
+  int slot = -1;   // PropId (kProperty) or index of the init-file element (kIcElement)
+  int group = -1;  // correlation group
 };
 
 struct RunResult {

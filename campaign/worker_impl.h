@@ -40,8 +40,8 @@ struct Worker::Impl {
   std::optional<Element> init_el;  // the init file, when it carries dispersions
   std::vector<IcElementSite> ic_sites;
   int record_stride = 0;  // frames between recorded rows; 0: no time series
-  PropId mass = kNoProp, ixx = kNoProp, iyy = kNoProp, izz = kNoProp, ixy = kNoProp,
-         ixz = kNoProp, iyz = kNoProp;
+  PropId mass = kNoProp, ixx = kNoProp, iyy = kNoProp, izz = kNoProp, ixy = kNoProp, ixz = kNoProp,
+         iyz = kNoProp;
 };
 
 void setup_parameters(Worker::Impl& w);

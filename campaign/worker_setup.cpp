@@ -77,7 +77,8 @@ void model_parameters(Worker::Impl& w, const fs::path& init_file) {
       const double D = e->attr_number("dispersion");
       if (!(D >= 0.0)) e->fail("dispersion= must not be negative");
       const std::string type = e->attr_or("type", "gaussian");
-      if (type != "gaussian" && type != "uniform" && type != "gaussiansigned" && type != "uniformsigned")
+      if (type != "gaussian" && type != "uniform" && type != "gaussiansigned" &&
+          type != "uniformsigned")
         e->fail("unknown dispersion type \"" + type + "\"");
       Parameter p;
       p.name = "initialize/" + e->name + "@" + fs::path(f.loc.file).filename().string() + ":" +
@@ -98,10 +99,11 @@ void complete_distribution(Parameter& p, const DispersionSpec& d) {
   p.dist = d.dist;
   p.reference = d.reference;
   if (d.mean_given) return;
-  const double centre = d.reference == Reference::kAbsolute ? p.nominal
+  const double centre = d.reference == Reference::kAbsolute   ? p.nominal
                         : d.reference == Reference::kRelative ? 1.0
-                                                               : 0.0;
-  p.dist.mean = d.dist.kind == DistKind::kLogNormal && d.reference == Reference::kOffset ? 1.0 : centre;
+                                                              : 0.0;
+  p.dist.mean =
+      d.dist.kind == DistKind::kLogNormal && d.reference == Reference::kOffset ? 1.0 : centre;
 }
 
 void campaign_parameters(Worker::Impl& w) {
@@ -120,7 +122,8 @@ void campaign_parameters(Worker::Impl& w) {
     p.slot = *id;
     complete_distribution(p, d);
     if (p.dist.kind == DistKind::kLogNormal && !(p.dist.mean > 0.0))
-      throw LoadError(d.loc, "lognormal needs a positive median (nominal " + std::to_string(p.nominal) + ")");
+      throw LoadError(
+          d.loc, "lognormal needs a positive median (nominal " + std::to_string(p.nominal) + ")");
     index[d.name] = static_cast<int>(w.params.size());
     w.params.push_back(p);
   }
@@ -130,7 +133,8 @@ void campaign_parameters(Worker::Impl& w) {
     if (!correlation_cholesky(c.matrix, g.L, why)) throw LoadError(c.loc, why);
     for (const auto& n : c.names) {
       const int i = index.at(n);
-      if (w.params[i].group >= 0) throw LoadError(c.loc, "\"" + n + "\" is in two correlation groups");
+      if (w.params[i].group >= 0)
+        throw LoadError(c.loc, "\"" + n + "\" is in two correlation groups");
       w.params[i].group = static_cast<int>(w.groups.size());
       g.members.push_back(i);
     }
@@ -157,9 +161,11 @@ void setup_parameters(Worker::Impl& w) {
   w.inputs = find_input_files(w.spec, &init_file);
   if (w.spec.model_dispersions) model_parameters(w, init_file);
   campaign_parameters(w);
-  if (w.spec.sampler == SamplerKind::kSobol && static_cast<int>(w.params.size()) > kSobolMaxDimensions)
+  if (w.spec.sampler == SamplerKind::kSobol &&
+      static_cast<int>(w.params.size()) > kSobolMaxDimensions)
     throw LoadError(w.spec.document->loc, "the sobol sampler supports up to " +
-                                              std::to_string(kSobolMaxDimensions) + " dispersed parameters, this campaign has " +
+                                              std::to_string(kSobolMaxDimensions) +
+                                              " dispersed parameters, this campaign has " +
                                               std::to_string(w.params.size()));
 }
 

@@ -19,7 +19,8 @@ std::optional<std::string> value_of(const std::string& arg, const std::string& k
 }
 
 // "--key=value" or "--key value".
-bool take(const std::vector<std::string>& a, std::size_t& i, const std::string& key, std::string& out) {
+bool take(const std::vector<std::string>& a, std::size_t& i, const std::string& key,
+          std::string& out) {
   if (auto v = value_of(a[i], key)) return out = *v, true;
   if (a[i] == key && i + 1 < a.size()) return out = a[++i], true;
   return false;

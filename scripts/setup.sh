@@ -5,6 +5,7 @@ packages=(
   build-essential cmake ninja-build git pkg-config
   libexpat1-dev libeigen3-dev libnlopt-cxx-dev libsundials-dev libhdf5-dev hdf5-tools
   libgtest-dev libgmock-dev libomp-dev librandom123-dev libmatio-dev
+  libopenmpi-dev openmpi-bin libssl-dev
   python3-matplotlib python3-h5py python3-numpy
 )
 missing=()

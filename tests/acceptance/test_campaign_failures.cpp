@@ -13,9 +13,10 @@ namespace {
 
 TEST(CampaignFailures, DivergingRunsAreRecordedAndTheOthersComplete) {
   const auto dir = make_temp_dir("campaign_fragile");
-  const auto r = run_command(sortie_cmd() + " campaign '" + (campaign_data() / "fragile.xml").string() +
-                                 "' --jobs 2 -o fragile.h5",
-                             dir);
+  const auto r =
+      run_command(sortie_cmd() + " campaign '" + (campaign_data() / "fragile.xml").string() +
+                      "' --jobs 2 -o fragile.h5",
+                  dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto a = campaign::read_archive(dir / "fragile.h5");
   ASSERT_EQ(a.param_names.at(0), "mass_balance/ixx@fragile.xml:14");
@@ -26,7 +27,8 @@ TEST(CampaignFailures, DivergingRunsAreRecordedAndTheOthersComplete) {
     if (ixx <= 0.0) {
       ++failed;
       EXPECT_EQ(a.status[k], 4) << "run " << k << " ixx " << ixx;
-      EXPECT_NE(a.message[k].find("inertia tensor is not positive definite"), std::string::npos) << a.message[k];
+      EXPECT_NE(a.message[k].find("inertia tensor is not positive definite"), std::string::npos)
+          << a.message[k];
       EXPECT_TRUE(std::isnan(a.metrics[k])) << "a failed run before t = 0 has no metric";
     } else {
       EXPECT_EQ(a.status[k], 1) << "run " << k << ": " << a.message[k];
@@ -48,9 +50,12 @@ struct BadCase {
 TEST(CampaignFailures, BadDispersionsFailBeforeAnyRunWithFileAndLine) {
   const auto dir = make_temp_dir("campaign_bad");
   const BadCase cases[] = {
-      {"unknown property", "<dispersion property=\"fcs/nothing\" sigma=\"1\"/>", 7, "unknown property"},
-      {"negative sigma", "<dispersion property=\"ic/theta-deg\" sigma=\"-1\"/>", 7, "sigma must not be negative"},
-      {"min above max", "<dispersion property=\"ic/theta-deg\" distribution=\"uniform\" min=\"3\" max=\"1\"/>", 7,
+      {"unknown property", "<dispersion property=\"fcs/nothing\" sigma=\"1\"/>", 7,
+       "unknown property"},
+      {"negative sigma", "<dispersion property=\"ic/theta-deg\" sigma=\"-1\"/>", 7,
+       "sigma must not be negative"},
+      {"min above max",
+       "<dispersion property=\"ic/theta-deg\" distribution=\"uniform\" min=\"3\" max=\"1\"/>", 7,
        "min must not exceed max"},
       {"not positive definite",
        "<dispersion name=\"a\" property=\"ic/theta-deg\" sigma=\"1\"/>\n"
@@ -62,13 +67,18 @@ TEST(CampaignFailures, BadDispersionsFailBeforeAnyRunWithFileAndLine) {
   for (const auto& c : cases) {
     const auto file = dir / "bad.xml";
     std::ofstream(file) << "<?xml version=\"1.0\"?>\n<campaign name=\"bad\">\n<script root=\""
-                        << campaign_data().string() << "\" file=\"scripts/ball.xml\"/>\n<runs>3</runs>\n\n"
-                        << "<dispersions>\n" << c.dispersion << "\n</dispersions>\n</campaign>\n";
+                        << campaign_data().string()
+                        << "\" file=\"scripts/ball.xml\"/>\n<runs>3</runs>\n\n"
+                        << "<dispersions>\n"
+                        << c.dispersion << "\n</dispersions>\n</campaign>\n";
     const auto r = run_command(sortie_cmd() + " campaign bad.xml -o bad.h5", dir);
     EXPECT_NE(r.exit_code, 0) << c.what;
-    EXPECT_NE(r.output.find("bad.xml:" + std::to_string(c.line) + ":"), std::string::npos) << c.what << "\n" << r.output;
+    EXPECT_NE(r.output.find("bad.xml:" + std::to_string(c.line) + ":"), std::string::npos)
+        << c.what << "\n"
+        << r.output;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.what << "\n" << r.output;
-    EXPECT_FALSE(std::filesystem::exists(dir / "bad.h5")) << c.what << ": no archive before the checks pass";
+    EXPECT_FALSE(std::filesystem::exists(dir / "bad.h5"))
+        << c.what << ": no archive before the checks pass";
   }
   std::filesystem::remove_all(dir);
 }

@@ -25,7 +25,10 @@ class CampaignParallel : public ::testing::Test {
       ASSERT_EQ(r.exit_code, 0) << cmd << "\n" << r.output;
     }
   }
-  static void TearDownTestSuite() { std::filesystem::remove_all(*dir_); delete dir_; }
+  static void TearDownTestSuite() {
+    std::filesystem::remove_all(*dir_);
+    delete dir_;
+  }
   static std::filesystem::path* dir_;
 };
 std::filesystem::path* CampaignParallel::dir_ = nullptr;
@@ -43,13 +46,14 @@ TEST_F(CampaignParallel, ThreadsAndRanksGiveIdenticalArchives) {
 
 TEST_F(CampaignParallel, ArchiveHoldsProvenanceAndInputs) {
   const auto a = campaign::read_archive(*dir_ / "m3.h5");
-  for (const char* key : {"sortie_version", "git_commit", "git_dirty", "compiler", "flags", "libraries",
-                          "host", "command_line", "start_time", "end_time"})
+  for (const char* key : {"sortie_version", "git_commit", "git_dirty", "compiler", "flags",
+                          "libraries", "host", "command_line", "start_time", "end_time"})
     EXPECT_TRUE(a.provenance.count(key) && !a.provenance.at(key).empty()) << key;
   ASSERT_EQ(a.inputs.size(), 4u);  // campaign, script, aircraft, init file
   for (const auto& in : a.inputs) EXPECT_EQ(in.sha256, campaign::sha256_hex(in.text)) << in.path;
   // SHA-256 of "abc" (FIPS 180-2, appendix B.1).
-  EXPECT_EQ(campaign::sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+  EXPECT_EQ(campaign::sha256_hex("abc"),
+            "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
 }
 
 TEST_F(CampaignParallel, ReplayOfRandomRunsIsBitExact) {

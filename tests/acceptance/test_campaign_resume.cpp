@@ -15,12 +15,14 @@ TEST(CampaignResume, KilledThenResumedEqualsUninterrupted) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Start the same campaign and SIGKILL it once its archive has grown past ~40 runs of time
   // series (a run adds about 20 kB), whatever the machine's speed.
-  r = run_command("{ " + sortie_cmd() + " campaign " + c + " --runs 160 -o cut.h5 --quiet & pid=$!; i=0; "
-                  "while [ $i -lt 1200 ]; do s=$(stat -c %s cut.h5 2>/dev/null || echo 0); "
-                  "[ \"$s\" -gt 800000 ] && break; sleep 0.02; i=$((i+1)); done; "
-                  "kill -9 $pid; wait $pid; echo killed $?; }",
+  r = run_command("{ " + sortie_cmd() + " campaign " + c +
+                      " --runs 160 -o cut.h5 --quiet & pid=$!; i=0; "
+                      "while [ $i -lt 1200 ]; do s=$(stat -c %s cut.h5 2>/dev/null || echo 0); "
+                      "[ \"$s\" -gt 800000 ] && break; sleep 0.02; i=$((i+1)); done; "
+                      "kill -9 $pid; wait $pid; echo killed $?; }",
                   dir);
-  ASSERT_NE(r.output.find("killed 137"), std::string::npos) << "the campaign was not killed:\n" << r.output;
+  ASSERT_NE(r.output.find("killed 137"), std::string::npos) << "the campaign was not killed:\n"
+                                                            << r.output;
   const auto cut = campaign::read_archive(dir / "cut.h5");  // readable after SIGKILL
   int done = 0;
   for (int s : cut.status) done += s != 0;
@@ -28,8 +30,10 @@ TEST(CampaignResume, KilledThenResumedEqualsUninterrupted) {
   ASSERT_LT(done, cut.runs) << "killed too late to test anything";
   r = run_command(sortie_cmd() + " campaign " + c + " --resume cut.h5", dir);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NE(r.output.find("campaign: " + std::to_string(cut.runs - done) + " runs"), std::string::npos)
-      << "only the missing runs are run again:\n" << r.output;
+  EXPECT_NE(r.output.find("campaign: " + std::to_string(cut.runs - done) + " runs"),
+            std::string::npos)
+      << "only the missing runs are run again:\n"
+      << r.output;
   expect_same_results(dir / "full.h5", dir / "cut.h5");
   std::filesystem::remove_all(dir);
 }

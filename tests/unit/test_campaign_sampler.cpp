@@ -19,8 +19,12 @@ Distribution truncnormal(double m, double s, double lo, double hi) {
   return {DistKind::kTruncNormal, m, s, lo, hi, {}, {}};
 }
 Distribution uniform(double lo, double hi) { return {DistKind::kUniform, 0, 0, lo, hi, {}, {}}; }
-Distribution lognormal(double median, double s) { return {DistKind::kLogNormal, median, s, 0, 0, {}, {}}; }
-Distribution discrete() { return {DistKind::kDiscrete, 0, 0, 0, 0, {-1.0, 0.0, 2.5}, {0.25, 0.5, 0.25}}; }
+Distribution lognormal(double median, double s) {
+  return {DistKind::kLogNormal, median, s, 0, 0, {}, {}};
+}
+Distribution discrete() {
+  return {DistKind::kDiscrete, 0, 0, 0, 0, {-1.0, 0.0, 2.5}, {0.25, 0.5, 0.25}};
+}
 
 std::vector<Distribution> all_kinds() {
   return {normal(10.0, 2.0),
@@ -96,7 +100,8 @@ TEST_P(SamplerStats, CorrelationReachedWithinTwoHundredths) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllSamplers, SamplerStats,
-                         ::testing::Values(SamplerKind::kRandom, SamplerKind::kLhs, SamplerKind::kSobol),
+                         ::testing::Values(SamplerKind::kRandom, SamplerKind::kLhs,
+                                           SamplerKind::kSobol),
                          [](const auto& info) { return std::string(to_string(info.param)); });
 
 TEST(Lhs, EachStratumHitExactlyOnce) {

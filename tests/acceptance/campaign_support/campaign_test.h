@@ -12,7 +12,9 @@
 
 namespace sortie::test {
 
-inline std::filesystem::path campaign_data() { return source_dir() / "tests" / "data" / "campaign"; }
+inline std::filesystem::path campaign_data() {
+  return source_dir() / "tests" / "data" / "campaign";
+}
 
 inline std::string sortie_cmd() { return "'" + sortie_exe().string() + "'"; }
 
@@ -21,7 +23,8 @@ inline std::string mpirun_cmd(int np) {
 }
 
 inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
 }
 
 // Samples, statuses, seeds, messages, metrics and every time series identical bit for bit.
