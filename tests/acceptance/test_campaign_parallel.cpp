@@ -36,9 +36,19 @@ std::filesystem::path* CampaignParallel::dir_ = nullptr;
 TEST_F(CampaignParallel, ThreadsAndRanksGiveIdenticalArchives) {
   const auto a = campaign::read_archive(*dir_ / "t1.h5");
   ASSERT_EQ(a.runs, 24);
-  int ok = 0;
-  for (int s : a.status) ok += s == 1;
-  EXPECT_GT(ok, 12) << "most runs of the test campaign should pass";
+  // The criterion "stays up" fails some runs (status 2, with its name); the others pass.
+  int ok = 0, criterion = 0;
+  for (int k = 0; k < a.runs; ++k) {
+    ok += a.status[k] == 1;
+    if (a.status[k] == 2) {
+      ++criterion;
+      EXPECT_NE(a.message[k].find("criterion \"stays up\" failed"), std::string::npos)
+          << a.message[k];
+    }
+  }
+  EXPECT_GT(ok, 0);
+  EXPECT_GT(criterion, 0);
+  EXPECT_EQ(ok + criterion, a.runs);
   EXPECT_EQ(a.param_names.size(), 9u);  // 5 model-file + 4 campaign-file dispersions
   expect_same_results(*dir_ / "t1.h5", *dir_ / "t2.h5");
   expect_same_results(*dir_ / "t1.h5", *dir_ / "m3.h5");

@@ -34,6 +34,6 @@
     </metric>
   </metrics>
   <criteria>
-    <criterion name="stays up" when="end"><test> position/h-sl-ft gt 2500 </test></criterion>
+    <criterion name="stays up" when="end"><test> position/h-sl-ft gt 2700 </test></criterion>
   </criteria>
 </campaign>
