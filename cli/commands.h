@@ -9,4 +9,7 @@ int trim_command(const std::vector<std::string>& args);
 int linearize_command(const std::vector<std::string>& args);
 int check_model_command(const std::vector<std::string>& args);
 int report_command(const std::vector<std::string>& args);
+int campaign_command(const std::vector<std::string>& args);
+int replay_command(const std::vector<std::string>& args);
+int export_command(const std::vector<std::string>& args, const std::string& sortie_exe);
 }  // namespace sortie::cli

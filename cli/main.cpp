@@ -1,5 +1,6 @@
 // The one `sortie` executable: parses the subcommand and hands over to its module.
 #include <cstdio>
+#include <filesystem>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -19,6 +20,9 @@ void print_usage() {
                "  linearize  linear model (A, B, C, D) and modes at a trimmed point\n"
                "  check-model  run the checkData self-checks of a DAVE-ML model\n"
                "  report     write the HTML report of a campaign archive\n"
+               "  campaign   run a dispersion campaign into one HDF5 archive (--jobs N, or mpirun)\n"
+               "  replay     rerun one run of an archive and check it bit for bit\n"
+               "  export     write one run of an archive as a standalone deck\n"
                "  --version  print version and the commit it was built from\n";
 }
 
@@ -44,6 +48,9 @@ int main(int argc, char** argv) {
   if (cmd == "linearize") return sortie::cli::linearize_command(rest);
   if (cmd == "check-model") return sortie::cli::check_model_command(rest);
   if (cmd == "report") return sortie::cli::report_command(rest);
+  if (cmd == "campaign") return sortie::cli::campaign_command(rest);
+  if (cmd == "replay") return sortie::cli::replay_command(rest);
+  if (cmd == "export") return sortie::cli::export_command(rest, std::filesystem::read_symlink("/proc/self/exe").string());
   // JSBSim users type `sortie --script=...`: treat leading options as `run`.
   if (cmd.rfind("--", 0) == 0) return sortie::cli::run_command(args);
   std::cerr << "sortie: unknown command '" << cmd << "' (see sortie --help)\n";
