@@ -51,6 +51,9 @@ void ModelCompiler::compile_document(const Element& root) {
       propulsion(resolve(el, {paths.engine_dir}));
     } else if (n == "system" || n == "autopilot" || n == "flight_control") {
       systems(resolve(el, {paths.systems_dir}));
+      // FGModel::Upload: the referring element's <property> declarations come after the
+      // file's and override their values (c172x sets guidance/roll-angle-limit this way).
+      if (el.has_attr("file")) declare_properties(el);
     } else if (n == "output") {
       directives.push_back(el);
     } else if (n == "buoyant_forces") {

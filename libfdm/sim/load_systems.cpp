@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "libfdm/sim/fcs_load.h"
 #include "libfdm/sim/load_parts.h"
 
@@ -18,6 +20,7 @@ void ModelCompiler::systems(const Element& el) {
     if (c.name != "channel") c.fail("unknown element <" + c.name + "> in <" + el.name + ">");
     FcsChannel ch;
     ch.name = c.attr_or("name", "");
+    ch.section = el.name == "system" ? 0 : (el.name == "autopilot" ? 1 : 2);
     if (const std::string* exe = c.attr("execute")) ch.execute = m.props.reference(*exe, c.loc);
     if (c.has_attr("execrate")) ch.rate = std::max(1, static_cast<int>(c.attr_number("execrate")));
     ch.first = static_cast<std::uint32_t>(m.systems.components.size());
@@ -28,7 +31,11 @@ void ModelCompiler::systems(const Element& el) {
       m.systems.components.push_back(loader.compile(comp));
     }
     ch.count = static_cast<std::uint32_t>(m.systems.components.size()) - ch.first;
-    m.systems.channels.push_back(std::move(ch));
+    // Keep channels in JSBSim's load order whatever the order of the sections in the file.
+    auto& chans = m.systems.channels;
+    auto at = std::upper_bound(chans.begin(), chans.end(), ch.section,
+                               [](int sec, const FcsChannel& x) { return sec < x.section; });
+    chans.insert(at, std::move(ch));
   }
 }
 

@@ -147,6 +147,8 @@ struct FcsChannel {
   std::string name;
   PropId execute = kNoProp;  // on/off property (execute=)
   int rate = 1;
+  int section = 0;  // 0 <system>, 1 <autopilot>, 2 <flight_control>: JSBSim loads (and runs)
+                    // all systems, then the autopilot, then the flight control
   std::uint32_t first = 0, count = 0;  // components [first, first+count)
 };
 

@@ -225,3 +225,38 @@ TEST(FcsLoad, BadInputNamesFileLineAndReason) {
 
 }  // namespace
 }  // namespace sortie
+
+namespace sortie {
+namespace {
+
+TEST(FcsChannel, SystemsRunBeforeTheAutopilotAndTheFlightControl) {
+  // A flight_control written before a system still runs after it (JSBSim's load order): the
+  // flight control reads the system's output of the same frame.
+  Model m;
+  m.s = define_core_properties(m.props);
+  define_fcs_properties(m);
+  const Element fcs = parse_xml_string(
+      "<flight_control name=\"f\"><channel name=\"c\"><summer name=\"late\">"
+      "<input>sys/out</input></summer></channel></flight_control>",
+      "f.xml");
+  const Element sys = parse_xml_string(
+      "<system name=\"s\"><property>in</property><channel name=\"c\"><summer name=\"sys/out\">"
+      "<input>in</input></summer></channel></system>",
+      "s.xml");
+  std::vector<Element> directives;
+  const LoadPaths paths = default_paths("/nonexistent");
+  ModelCompiler mc{m, paths, "/nonexistent", {m.props, {}, {}}, directives, {}};
+  mc.systems(fcs);
+  mc.systems(sys);
+  m.props.finalize();
+  State s;
+  s.v = m.props.initial_values();
+  s.dt = 0.01;
+  init_systems(m, s);
+  s.v[*m.props.find("in")] = 2.0;
+  run_systems(m, s, Discrete::kAdvance);
+  EXPECT_EQ(s.v[*m.props.find("fcs/late")], 2.0);
+}
+
+}  // namespace
+}  // namespace sortie
