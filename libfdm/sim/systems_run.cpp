@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "libfdm/sim/fcs_run.h"
 #include "libfdm/sim/stages.h"
@@ -11,11 +12,33 @@ namespace {
 // FGFCS::Run's "safe mode": engine positions follow their commands unless a component
 // overrides them later in the frame.
 void engine_positions(const SystemsModel& sm, double* v) {
+  auto follow = [v](PropId pos, PropId cmd) {
+    if (pos != kNoProp && cmd != kNoProp) v[pos] = v[cmd];
+  };
   for (const auto& e : sm.engines) {
-    v[e.throttle_pos] = v[e.throttle_cmd];
-    v[e.mixture_pos] = v[e.mixture_cmd];
-    v[e.advance_pos] = v[e.advance_cmd];
-    v[e.feather_pos] = v[e.feather_cmd];
+    follow(e.throttle_pos, e.throttle_cmd);
+    follow(e.mixture_pos, e.mixture_cmd);
+    follow(e.advance_pos, e.advance_cmd);
+    follow(e.feather_pos, e.feather_cmd);
+  }
+}
+
+// When the propulsion loader defined the per-engine controls itself rather than through
+// add_engine_controls(), find them by name (load time only).
+void find_engine_controls(Model& m) {
+  if (!m.systems.engines.empty()) return;
+  for (int n = 0; n < 64; ++n) {
+    const std::string idx = n == 0 ? "" : "[" + std::to_string(n) + "]";
+    auto get = [&](const char* base) {
+      auto id = m.props.find(std::string(base) + idx);
+      return id ? *id : kNoProp;
+    };
+    EngineControls e{get("fcs/throttle-cmd-norm"), get("fcs/throttle-pos-norm"),
+                     get("fcs/mixture-cmd-norm"),  get("fcs/mixture-pos-norm"),
+                     get("fcs/advance-cmd-norm"),  get("fcs/advance-pos-norm"),
+                     get("fcs/feather-cmd-norm"),  get("fcs/feather-pos-norm")};
+    if (e.throttle_cmd == kNoProp) break;
+    m.systems.engines.push_back(e);
   }
 }
 
@@ -81,6 +104,7 @@ void run_systems(const Model& m, State& s, Discrete mode) {
 }
 
 void init_systems(Model& m, State& s) {
+  find_engine_controls(m);
   SystemsModel& sm = m.systems;
   std::uint32_t size = 0;
   for (auto& c : sm.components) {
@@ -122,7 +146,7 @@ void reset_systems(const Model& m, State& s) {
   for (const auto& e : sm.engines)
     for (PropId p : {e.throttle_cmd, e.throttle_pos, e.mixture_cmd, e.mixture_pos, e.advance_pos,
                      e.feather_pos})
-      v[p] = 0.0;
+      if (p != kNoProp) v[p] = 0.0;
   for (PropId p : sm.reset_props) v[p] = 0.0;
   for (const auto& c : sm.components) {
     double* x = ss.x.data() + c.xs;

@@ -260,3 +260,25 @@ TEST(FcsChannel, SystemsRunBeforeTheAutopilotAndTheFlightControl) {
 
 }  // namespace
 }  // namespace sortie
+
+namespace sortie {
+namespace {
+
+TEST(FcsProperties, EnginePositionsFollowCommandsUnlessAComponentWritesThem) {
+  // Controls declared by name (as a propulsion loader may) are found at init_systems.
+  FcsHarness h(
+      R"(<property>fcs/throttle-cmd-norm</property><property>fcs/throttle-pos-norm</property>
+    <property>fcs/throttle-cmd-norm[1]</property><property>fcs/throttle-pos-norm[1]</property>
+    <channel name="c"><pure_gain name="g"><input>fcs/throttle-cmd-norm[1]</input><gain>0.5</gain>
+      <output>fcs/throttle-pos-norm[1]</output></pure_gain></channel>)");
+  h["fcs/throttle-cmd-norm"] = 0.7;
+  h["fcs/throttle-cmd-norm[1]"] = 0.8;
+  h.step();
+  EXPECT_EQ(h["fcs/throttle-pos-norm"], 0.7);
+  EXPECT_EQ(h["fcs/throttle-pos-norm[1]"], 0.4);
+  reset_systems(*h.m, h.s);
+  EXPECT_EQ(h["fcs/throttle-cmd-norm"], 0.0);  // FGFCS::InitModel
+}
+
+}  // namespace
+}  // namespace sortie
