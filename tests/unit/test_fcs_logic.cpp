@@ -225,3 +225,60 @@ TEST(FcsLoad, BadInputNamesFileLineAndReason) {
 
 }  // namespace
 }  // namespace sortie
+
+namespace sortie {
+namespace {
+
+TEST(FcsChannel, SystemsRunBeforeTheAutopilotAndTheFlightControl) {
+  // A flight_control written before a system still runs after it (JSBSim's load order): the
+  // flight control reads the system's output of the same frame.
+  Model m;
+  m.s = define_core_properties(m.props);
+  define_fcs_properties(m);
+  const Element fcs = parse_xml_string(
+      "<flight_control name=\"f\"><channel name=\"c\"><summer name=\"late\">"
+      "<input>sys/out</input></summer></channel></flight_control>",
+      "f.xml");
+  const Element sys = parse_xml_string(
+      "<system name=\"s\"><property>in</property><channel name=\"c\"><summer name=\"sys/out\">"
+      "<input>in</input></summer></channel></system>",
+      "s.xml");
+  std::vector<Element> directives;
+  const LoadPaths paths = default_paths("/nonexistent");
+  ModelCompiler mc{m, paths, "/nonexistent", {m.props, {}, {}}, directives, {}};
+  mc.systems(fcs);
+  mc.systems(sys);
+  m.props.finalize();
+  State s;
+  s.v = m.props.initial_values();
+  s.dt = 0.01;
+  init_systems(m, s);
+  s.v[*m.props.find("in")] = 2.0;
+  run_systems(m, s, Discrete::kAdvance);
+  EXPECT_EQ(s.v[*m.props.find("fcs/late")], 2.0);
+}
+
+}  // namespace
+}  // namespace sortie
+
+namespace sortie {
+namespace {
+
+TEST(FcsProperties, EnginePositionsFollowCommandsUnlessAComponentWritesThem) {
+  // Controls declared by name (as a propulsion loader may) are found at init_systems.
+  FcsHarness h(
+      R"(<property>fcs/throttle-cmd-norm</property><property>fcs/throttle-pos-norm</property>
+    <property>fcs/throttle-cmd-norm[1]</property><property>fcs/throttle-pos-norm[1]</property>
+    <channel name="c"><pure_gain name="g"><input>fcs/throttle-cmd-norm[1]</input><gain>0.5</gain>
+      <output>fcs/throttle-pos-norm[1]</output></pure_gain></channel>)");
+  h["fcs/throttle-cmd-norm"] = 0.7;
+  h["fcs/throttle-cmd-norm[1]"] = 0.8;
+  h.step();
+  EXPECT_EQ(h["fcs/throttle-pos-norm"], 0.7);
+  EXPECT_EQ(h["fcs/throttle-pos-norm[1]"], 0.4);
+  reset_systems(*h.m, h.s);
+  EXPECT_EQ(h["fcs/throttle-cmd-norm"], 0.0);  // FGFCS::InitModel
+}
+
+}  // namespace
+}  // namespace sortie
