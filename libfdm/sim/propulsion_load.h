@@ -15,6 +15,7 @@ TankModel load_tank(ModelCompiler& mc, const Element& el, int index);
 EngineModel load_engine(ModelCompiler& mc, const Element& el, int index);
 void load_thruster(ModelCompiler& mc, const Element& thruster_el, int index, EngineModel& e);
 void load_piston(ModelCompiler& mc, const Element& el, int index, EngineModel& e);
+void load_rocket(ModelCompiler& mc, const Element& el, int index, EngineModel& e);
 void load_turbine(ModelCompiler& mc, const Element& el, int index, EngineModel& e);
 
 }  // namespace sortie

@@ -104,9 +104,11 @@ EngineModel load_engine(ModelCompiler& mc, const Element& el, int index) {
         "unknown engine type (expected piston_engine, turbine_engine, "
         "turboprop_engine, rocket_engine, electric_engine or brushless_dc_motor)");
   const std::string k = kind->name;
-  if (k != "piston_engine" && k != "turbine_engine")
+  if (k != "piston_engine" && k != "turbine_engine" && k != "rocket_engine")
     kind->fail("<" + k + "> is not supported yet; refusing to fly this model without it");
-  e.type = k == "piston_engine" ? EngineType::kPiston : EngineType::kTurbine;
+  e.type = k == "piston_engine"   ? EngineType::kPiston
+           : k == "rocket_engine" ? EngineType::kRocket
+                                  : EngineType::kTurbine;
   e.name = kind->attr_or("name", "");
   const Element* thruster = el.child("thruster");
   if (!thruster) el.fail("no thruster definition supplied with this engine");
@@ -137,10 +139,13 @@ EngineModel load_engine(ModelCompiler& mc, const Element& el, int index) {
   load_thruster(mc, *thruster, index, e);
   define_engine_base(mc.m, e, index, el.loc);
   define_controls(mc.m, e, index, el.loc);
-  e.max_throttle = kind->child_number_in_or("maxthrottle", "", 1.0);
-  e.min_throttle = kind->child_number_in_or("minthrottle", "", 0.0);
+  if (e.type == EngineType::kPiston) {
+    e.max_throttle = kind->child_number_in_or("maxthrottle", "", 1.0);
+    e.min_throttle = kind->child_number_in_or("minthrottle", "", 0.0);
+  }
   if (e.type == EngineType::kPiston) load_piston(mc, *kind, index, e);
   if (e.type == EngineType::kTurbine) load_turbine(mc, *kind, index, e);
+  if (e.type == EngineType::kRocket) load_rocket(mc, *kind, index, e);
   return e;
 }
 

@@ -140,6 +140,7 @@ void load_thruster(ModelCompiler& mc, const Element& thr, int index, EngineModel
     load_propeller(thr, *kind, t);
     define_propeller(mc.m, t, index, thr.loc);
   } else if (t.type == ThrusterType::kNozzle) {
+    if (!kind->child("area")) kind->fail("a nozzle needs its exit <area>");
     t.nozzle_area = kind->child_number_in_or("area", "FT2", 0.0);
   }
 }

@@ -146,6 +146,19 @@ struct TurbineModel {
   PropId atsfc_p = kNoProp, tsfc_p = kNoProp;
 };
 
+struct RocketModel {
+  double isp = 0.0;
+  Expr isp_fn;
+  bool isp_is_fn = false;
+  double buildup_time = 0.0, sl_fuel_flow_max = 0.0, sl_oxi_flow_max = 0.0;
+  double prop_flow_max = 0.0, mixture_ratio = 0.0;  // [lbs/s], oxidizer/fuel
+  Table thrust_table;  // solid motors: vacuum thrust [lbf] against propellant burnt [lbs]
+  bool solid = false;
+  double thrust_variation = 0.0, total_isp_variation = 0.0;
+  PropId total_impulse = kNoProp, total_vac_impulse = kNoProp, vac_thrust = kNoProp;
+  PropId oxi_flow = kNoProp, mixture_ratio_p = kNoProp, isp_p = kNoProp;
+};
+
 struct EngineModel {
   std::string name;
   EngineType type = EngineType::kPiston;
@@ -157,6 +170,7 @@ struct EngineModel {
   std::vector<Function> pre_functions, post_functions;
   PistonModel piston;
   TurbineModel turbine;
+  RocketModel rocket;
   ThrusterModel thruster;
   PropId set_running = kNoProp, thrust = kNoProp, ff_pps = kNoProp, ff_gph = kNoProp;
   PropId fuel_used = kNoProp;
@@ -190,6 +204,11 @@ struct EngineState {
   double inj_timer = 0.0, inj_water_norm = 0.0, inj_n1_inc = 0.0, inj_n2_inc = 0.0;
   bool cutoff = true, stalled = false, seized = false, augmentation = false, injection = false;
   double pub_cutoff = 1.0;
+  // Rocket.
+  double propellant_flow_rate = 0.0, total_propellant = 0.0, oxidizer_flow_rate = 0.0;
+  double oxidizer_expended = 0.0, burn_time = 0.0, impulse = 0.0, vac_impulse = 0.0;
+  double vac_thrust = 0.0, isp = 0.0, mixture_ratio = 0.0;
+  bool flameout = false;
   ThrusterState thruster;
 };
 

@@ -48,6 +48,13 @@ void turbine_reset(const EngineModel& e, EngineState& s, const EngineInputs& in,
 void turbine_publish(const EngineModel& e, const EngineState& s, double* v);
 void turbine_pull(const EngineModel& e, EngineState& s, const double* v);
 
+void rocket_calculate(const EngineModel& e, EngineState& s, const EngineInputs& in);
+double rocket_fuel_need(const EngineModel& e, EngineState& s, const EngineInputs& in);
+double rocket_oxidizer_need(const EngineModel& e, EngineState& s, const EngineInputs& in);
+void rocket_reset(const EngineModel& e, EngineState& s);
+void rocket_publish(const EngineModel& e, const EngineState& s, double* v);
+void rocket_pull(const EngineModel& e, EngineState& s, const double* v);
+
 // Thrusters: FGThruster/FGPropeller::Calculate for the power [ft*lbf/s] or thrust [lbf] the
 // engine hands over; then the body forces and moments about the CG (FGForce).
 double propeller_calculate(const ThrusterModel& t, ThrusterState& s, const EngineInputs& in,

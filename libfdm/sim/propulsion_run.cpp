@@ -59,6 +59,16 @@ void run_functions(const std::vector<Function>& fs, State& s) {
 
 // One engine's Calculate(): its pre-functions, the engine model, the thruster.
 void engine_calculate(const EngineModel& e, EngineState& es, const EngineInputs& in, State& s) {
+  if (e.type == EngineType::kRocket) {
+    // FGRocket::Calculate does nothing while integration is suspended (RunIC, trim).
+    if (in.dt > 0.0 && !in.suspended && !in.trim) {
+      run_functions(e.pre_functions, s);
+      rocket_calculate(e, es, in);
+      run_functions(e.post_functions, s);
+    }
+    thruster_body_forces(e.thruster, es.thruster, in);
+    return;
+  }
   run_functions(e.pre_functions, s);
   if (e.type == EngineType::kPiston)
     piston_calculate(e, es, in, s.v.data());
@@ -70,6 +80,7 @@ void engine_calculate(const EngineModel& e, EngineState& es, const EngineInputs&
 
 double fuel_need(const EngineModel& e, EngineState& es, const EngineInputs& in) {
   if (e.type == EngineType::kPiston) return piston_fuel_need(e, es, in);
+  if (e.type == EngineType::kRocket) return rocket_fuel_need(e, es, in);
   return turbine_fuel_need(e, es, in);
 }
 
@@ -79,6 +90,7 @@ int feed_list(const Model& m, State& s, const EngineModel& e, TankType type, int
   int count = 0;
   for (unsigned prio = 1; count == 0 && prio <= tanks.size(); ++prio)
     for (int id : e.feeds) {
+      if (count == 64) break;
       const TankState& ts = s.propulsion.tanks[id];
       if (ts.priority == 0 || tanks[id].type != type) continue;
       if (ts.contents > tank_unusable(tanks[id], s.v.data()) && ts.selected &&
@@ -94,13 +106,23 @@ void consume_fuel(const Model& m, State& s, const EngineModel& e, EngineState& e
   if (s.propulsion.fuel_freeze || in.trim) return;
   int fuel[64], ox[64];
   const int n_fuel = feed_list(m, s, e, TankType::kFuel, fuel);
-  es.starved = n_fuel == 0;
+  const bool rocket = e.type == EngineType::kRocket;
+  bool has_ox_tanks = false;
+  for (int id : e.feeds)
+    has_ox_tanks = has_ox_tanks || (m.propulsion.tanks[id].type == TankType::kOxidizer &&
+                                    s.propulsion.tanks[id].priority != 0);
+  const int n_ox = rocket ? feed_list(m, s, e, TankType::kOxidizer, ox) : 0;
+  const bool ox_starved = !(n_ox > 0 && n_fuel > 0);
+  es.starved = n_fuel == 0 || (rocket && has_ox_tanks && ox_starved);
   if (es.starved) return;
   const double per_tank = fuel_need(e, es, in) / n_fuel;
+  const auto& tanks = m.propulsion.tanks;
   for (int i = 0; i < n_fuel; ++i)
-    tank_drain(m.propulsion.tanks[fuel[i]], s.propulsion.tanks[fuel[i]], per_tank, s.v.data(),
-               s.rng);
-  (void)ox;
+    tank_drain(tanks[fuel[i]], s.propulsion.tanks[fuel[i]], per_tank, s.v.data(), s.rng);
+  if (!rocket) return;
+  const double ox_per_tank = n_ox > 0 ? rocket_oxidizer_need(e, es, in) / n_ox : 0.0;
+  for (int i = 0; i < n_ox; ++i)
+    tank_drain(tanks[ox[i]], s.propulsion.tanks[ox[i]], ox_per_tank, s.v.data(), s.rng);
 }
 
 void tanks_calculate(const Model& m, State& s, double dt) {

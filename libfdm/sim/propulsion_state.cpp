@@ -24,6 +24,8 @@ void reset_engine(const EngineModel& e, EngineState& es, const EngineInputs& in,
   thruster_reset(e.thruster, es.thruster);
   if (e.type == EngineType::kPiston)
     piston_reset(e, es, in);
+  else if (e.type == EngineType::kRocket)
+    rocket_reset(e, es);
   else
     turbine_reset(e, es, in, v);
   if (first) return;
@@ -56,6 +58,8 @@ void publish_engine(const EngineModel& e, EngineState& es, double* v) {
   thruster_publish(e.thruster, es.thruster, v);
   if (e.type == EngineType::kPiston)
     piston_publish(e, es, v);
+  else if (e.type == EngineType::kRocket)
+    rocket_publish(e, es, v);
   else
     turbine_publish(e, es, v);
 }
@@ -146,7 +150,7 @@ bool propulsion_init_running(const Model& m, State& s, int n) {
     s.v[e.mixture_pos] = s.v[e.mixture_cmd] = 1.0;
     if (e.type == EngineType::kPiston)
       piston_init_running(e, ps.engines[i], in);
-    else
+    else if (e.type == EngineType::kTurbine)
       turbine_init_running(e, ps.engines[i], in, s.v.data());
   }
   Eigen::Vector3d F, M;
@@ -166,6 +170,8 @@ void apply_propulsion_commands(const Model& m, State& s) {
     thruster_pull(e.thruster, es.thruster, v.data());
     if (e.type == EngineType::kPiston)
       piston_pull(e, es, v.data());
+    else if (e.type == EngineType::kRocket)
+      rocket_pull(e, es, v.data());
     else
       turbine_pull(e, es, v.data());
   }
@@ -182,7 +188,9 @@ void apply_propulsion_commands(const Model& m, State& s) {
       if (applies(s, p, i)) ps.engines[i].starter = v[p.starter_cmd] != 0.0;
   if (p.cutoff_cmd != kNoProp && v[p.cutoff_cmd] != ps.pub_cutoff)
     for (std::size_t i = 0; i < p.engines.size(); ++i)
-      if (p.engines[i].type != EngineType::kPiston && applies(s, p, i))
+      if ((p.engines[i].type == EngineType::kTurbine ||
+           p.engines[i].type == EngineType::kTurboprop) &&
+          applies(s, p, i))
         ps.engines[i].cutoff = v[p.cutoff_cmd] != 0.0;
   if (!std::isnan(v[p.set_running])) {
     const int n = static_cast<int>(v[p.set_running]);
@@ -207,7 +215,7 @@ void publish_propulsion(const Model& m, State& s, const Eigen::Vector3d& F,
     publish_engine(e, es, v.data());
     if (active < 0 || static_cast<std::size_t>(active) == i) {
       starter = starter && es.starter;
-      if (e.type == EngineType::kPiston) all_turbo = false;
+      if (e.type != EngineType::kTurbine && e.type != EngineType::kTurboprop) all_turbo = false;
       cutoff = cutoff && es.cutoff;
     }
   }

@@ -122,6 +122,11 @@ double propeller_calculate(const ThrusterModel& t, ThrusterState& s, const Engin
 double thruster_calculate(const ThrusterModel& t, ThrusterState& s, const EngineInputs& in,
                           double value) {
   if (t.type == ThrusterType::kPropeller) return propeller_calculate(t, s, in, value);
+  if (t.type == ThrusterType::kNozzle) {
+    s.thrust = std::max(0.0, value - in.pressure * t.nozzle_area);
+    s.Mn.setZero();
+    return s.thrust;
+  }
   s.thrust = std::cos(s.reverser_angle) * value;
   s.Mn.setZero();
   return s.thrust;
