@@ -13,7 +13,6 @@ using Eigen::Vector3d;
 void assemble(const FrictionInputs& in, GroundState& gs, std::size_t n) {
   auto& mult = gs.multipliers;
   auto& a = gs.matrix;
-  a.resize(n * n);
   for (std::size_t i = 0; i < n; ++i) {
     const Vector3d& Ui = mult[i].jacobian;
     const Vector3d v1 = Ui / in.mass;
@@ -32,7 +31,6 @@ void right_hand_side(const FrictionInputs& in, GroundState& gs, std::size_t n) {
     vdot += in.uvw / gs.friction_dt;  // flat, fixed terrain: no terrain velocity
     wdot += in.pqr / gs.friction_dt;
   }
-  gs.rhs.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double d = gs.matrix[i * n + i];
     const FrictionMultiplier& fm = gs.multipliers[i];
@@ -62,12 +60,13 @@ void resolve_friction(const FrictionInputs& in, GroundState& gs, Vector3d& force
                       Vector3d& moment) {
   force.setZero();
   moment.setZero();
-  const std::size_t n = gs.multipliers.size();
+  const std::size_t n = gs.multiplier_count;
   if (n == 0) return;
   assemble(in, gs, n);
   right_hand_side(in, gs, n);
   gauss_seidel(gs, n);
-  for (const FrictionMultiplier& fm : gs.multipliers) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const FrictionMultiplier& fm = gs.multipliers[i];
     const Vector3d F = fm.value * fm.jacobian;
     force += F;
     moment += fm.lever_arm.cross(F);

@@ -71,8 +71,10 @@ struct GroundState {
   };
   std::vector<Unit> units;
   double last_steer_cmd = 0.0;
-  // Filled by run_ground and solved in accelerations() (scratch of one evaluation).
+  // Filled by run_ground and solved in accelerations() (scratch of one evaluation). Sized once
+  // for every contact (two each), so that neither a step nor a copied State allocates.
   std::vector<FrictionMultiplier> multipliers;
+  std::size_t multiplier_count = 0;  // the first multiplier_count are this evaluation's
   std::vector<double> matrix, rhs;
   bool keep_multipliers = false;  // the evaluation advances the state (Discrete::kAdvance)
   double friction_dt = 0.0;       // JSBSim's DeltaT*rate seen by the friction solver [s]

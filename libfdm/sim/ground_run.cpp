@@ -134,7 +134,7 @@ void register_friction(const Contact& g, const std::vector<double>& v, const Tou
     u.lambda[axis] = fm.value;
     fm.unit = index;
     fm.axis = axis;
-    gs.multipliers.push_back(fm);
+    gs.multipliers[gs.multiplier_count++] = fm;
   };
   if (g.type == ContactType::kStructure && std::hypot(vg[0], vg[1]) > 1e-3) {
     const Vector3d dir = Vector3d(vg[0], vg[1], 0.0).normalized();
@@ -262,8 +262,8 @@ GearInputs gear_inputs(const Model& m, const State& s, Discrete mode) {
   const auto& v = s.v;
   GearInputs in;
   in.cg_in = get3(v, k.cg_x, k.cg_y, k.cg_z);
-  in.dt = s.integration_suspended ? 0.0 : s.dt;
   in.trim = mode == Discrete::kSteady;
+  in.dt = s.integration_suspended || in.trim ? 0.0 : s.dt;  // JSBSim trims with dt = 0
   in.fcs_gear_pos = v[k.gear_pos];
   in.brake[static_cast<int>(BrakeGroup::kLeft)] = v[k.left_brake];
   in.brake[static_cast<int>(BrakeGroup::kRight)] = v[k.right_brake];
@@ -275,9 +275,9 @@ void size_state(const Model& m, GroundState& gs) {
   const std::size_t n = m.ground.contacts.size();
   if (gs.units.size() == n) return;
   gs.units.assign(n, Unit{});
-  gs.multipliers.reserve(2 * n);
-  gs.matrix.reserve(4 * n * n);
-  gs.rhs.reserve(2 * n);
+  gs.multipliers.assign(2 * n, FrictionMultiplier{});
+  gs.matrix.assign(4 * n * n, 0.0);
+  gs.rhs.assign(2 * n, 0.0);
 }
 
 }  // namespace
@@ -293,7 +293,7 @@ void reset_ground(const Model& m, State& s) {
     if (g.pos_norm != kNoProp) s.v[g.pos_norm] = 1.0;
     if (g.steer_pos_deg != kNoProp) s.v[g.steer_pos_deg] = 0.0;
   }
-  gs.multipliers.clear();
+  gs.multiplier_count = 0;
   gs.last_steer_cmd = 0.0;
   s.v[m.s.steer_cmd] = 0.0;
 }
@@ -304,7 +304,7 @@ void run_ground(const Model& m, const Frames& f, State& s, Discrete mode, Eigen:
   M.setZero();
   GroundState& gs = s.ground;
   size_state(m, gs);
-  gs.multipliers.clear();
+  gs.multiplier_count = 0;
   gs.keep_multipliers = mode == Discrete::kAdvance;
   const GearInputs in = gear_inputs(m, s, mode);
   gs.friction_dt = in.dt;
