@@ -40,8 +40,11 @@ struct Aerodynamics {
   std::vector<Function> force[3];   // native force axes, summed
   std::vector<Function> moment[3];  // native moment axes, summed
   std::vector<Function> functions;  // other named functions in <aerodynamics>, run first
-  double alpha_max_rad = 0.0;       // JSBSim's hysteresis limits (only published)
-  double alpha_min_rad = 0.0;
+  std::vector<Function> force_at_cg[3];  // apply_at_cg="true": no moment transfer
+  Expr rp_shift;                    // <aero_ref_pt_shift_x> [fraction of the chord]
+  bool has_rp_shift = false;
+  double hyst_min_rad = 0.0;        // <hysteresis_limits> (both zero: no hysteresis)
+  double hyst_max_rad = 0.0;
 };
 
 enum class ForceFrame { kBody, kWind, kLocal, kInertial };
@@ -66,6 +69,14 @@ struct Model {
   Aerodynamics aero;
   std::vector<ExternalForce> external;
   std::vector<Function> system_functions;  // <function> at the top level or in systems
+  // Functions whose output is atmosphere/override/{temperature,pressure,density} [R, psf,
+  // slug/ft^3]: run at the start of the atmosphere stage so the override applies to the same
+  // evaluation (JSBSim reads such a property set by a function one frame late).
+  struct AtmosphereOverride {
+    enum Kind { kTemperature, kPressure, kDensity } kind;
+    Function fn;
+  };
+  std::vector<AtmosphereOverride> atmosphere_functions;
   SystemsModel systems;                    // FCS, autopilot and <system> channels
   PropulsionModel propulsion;
   GroundModel ground;
