@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
   o.outputs = false;
   Simulation sim = Simulation::load(o);
   sim.run_ic();
-  Element el = parse_xml_file(std::filesystem::path(SORTIE_SOURCE_DIR) / "aircraft/f16-stevens-lewis/trim-level.xml");
+  Element el = parse_xml_file(std::filesystem::path(SORTIE_SOURCE_DIR) /
+                              "aircraft/f16-stevens-lewis/trim-level.xml");
   const trim::TrimSpec base = trim::parse_trim_element(el, sim.model(), sim.state());
   std::vector<double> warm_t, cold_t, lin_t;
   std::vector<int> warm_evals;
@@ -63,9 +64,11 @@ int main(int argc, char** argv) {
       (void)ss;
     }
   std::vector<double> ev(warm_evals.begin(), warm_evals.end());
-  std::printf("# build/bench/bench_trim %d   (F-16 level trims, h 0..30000 ft x vt 400..900 ft/s)\n", n);
+  std::printf(
+      "# build/bench/bench_trim %d   (F-16 level trims, h 0..30000 ft x vt 400..900 ft/s)\n", n);
   std::printf("points %d, failed %d\n", n * n, failed);
-  std::printf("median trim time, warm-started: %.3f ms (median %.0f evaluations)\n", 1e3 * median(warm_t), median(ev));
+  std::printf("median trim time, warm-started: %.3f ms (median %.0f evaluations)\n",
+              1e3 * median(warm_t), median(ev));
   std::printf("median trim time, cold-started: %.3f ms\n", 1e3 * median(cold_t));
   std::printf("median linearization time (13 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
   return failed == 0 ? 0 : 1;

@@ -1,9 +1,10 @@
 // `sortie linearize`: trim (same options as `sortie trim`), then the linear model and its modes.
+#include "linearize/linearize.h"
+
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/trim_run.h"
-#include "linearize/linearize.h"
 
 namespace sortie::cli {
 
@@ -16,7 +17,8 @@ std::optional<std::string> opt(const std::string& a, const char* key) {
 }
 
 void usage() {
-  std::cout << "usage: sortie linearize <sortie trim options> [--json] [--mat=FILE.mat] [--sce=FILE.sce]\n"
+  std::cout << "usage: sortie linearize <sortie trim options> [--json] [--mat=FILE.mat] "
+               "[--sce=FILE.sce]\n"
                "         [--subset=longitudinal|lateral] [--richardson] [--step=REL]\n"
                "         [--states=Vt,Alpha,...] [--inputs=PROP,...] [--outputs=PROP,...]\n"
                "         [--property-state=VALUE:RATE]...\n"
@@ -42,10 +44,11 @@ void print_text(const lin::StateSpace& ss, const std::vector<lin::Mode>& ms) {
   for (const auto& s : ss.inputs) std::cout << " " << s;
   std::cout << "\nA =\n" << ss.A << "\nB =\n" << ss.B << "\nmodes:\n";
   for (const auto& m : ms)
-    std::cout << "  " << m.name << ": " << m.eigenvalue.real() << (m.eigenvalue.imag() >= 0 ? " + " : " - ")
-              << std::abs(m.eigenvalue.imag()) << "i  wn " << m.natural_frequency << " rad/s, zeta "
-              << m.damping << ", period " << m.period << " s, time to " << (m.unstable ? "double " : "half ")
-              << m.time_to_half << " s\n";
+    std::cout << "  " << m.name << ": " << m.eigenvalue.real()
+              << (m.eigenvalue.imag() >= 0 ? " + " : " - ") << std::abs(m.eigenvalue.imag())
+              << "i  wn " << m.natural_frequency << " rad/s, zeta " << m.damping << ", period "
+              << m.period << " s, time to " << (m.unstable ? "double " : "half ") << m.time_to_half
+              << " s\n";
 }
 
 }  // namespace
@@ -59,20 +62,31 @@ int linearize_command(const std::vector<std::string>& args) {
     for (const auto& a : args) {
       std::optional<std::string> v;
       if (a == "--help" || a == "-h") return usage(), 0;
-      if (a == "--json") json = true;
-      else if (a == "--richardson") sel.richardson = true;
-      else if ((v = opt(a, "--mat"))) mat = *v;
-      else if ((v = opt(a, "--sce"))) sce = *v;
-      else if ((v = opt(a, "--subset"))) subset = *v;
-      else if ((v = opt(a, "--step"))) sel.relative_step = std::stod(*v);
-      else if ((v = opt(a, "--states"))) sel.states = list(*v);
-      else if ((v = opt(a, "--inputs"))) sel.inputs = list(*v);
-      else if ((v = opt(a, "--outputs"))) sel.outputs = list(*v);
+      if (a == "--json")
+        json = true;
+      else if (a == "--richardson")
+        sel.richardson = true;
+      else if ((v = opt(a, "--mat")))
+        mat = *v;
+      else if ((v = opt(a, "--sce")))
+        sce = *v;
+      else if ((v = opt(a, "--subset")))
+        subset = *v;
+      else if ((v = opt(a, "--step")))
+        sel.relative_step = std::stod(*v);
+      else if ((v = opt(a, "--states")))
+        sel.states = list(*v);
+      else if ((v = opt(a, "--inputs")))
+        sel.inputs = list(*v);
+      else if ((v = opt(a, "--outputs")))
+        sel.outputs = list(*v);
       else if ((v = opt(a, "--property-state"))) {
         const auto c = v->find(':');
-        if (c == std::string::npos) throw std::invalid_argument("--property-state needs VALUE:RATE");
+        if (c == std::string::npos)
+          throw std::invalid_argument("--property-state needs VALUE:RATE");
         sel.property_states.emplace_back(v->substr(0, c), v->substr(c + 1));
-      } else trim_args.push_back(a);
+      } else
+        trim_args.push_back(a);
     }
     TrimRun run = trim_from_args(trim_args);
     if (!run.result.converged) {
@@ -80,14 +94,19 @@ int linearize_command(const std::vector<std::string>& args) {
       return 1;
     }
     lin::StateSpace ss = lin::linearize(run.sim.model(), run.result.state, sel);
-    if (subset == "longitudinal") ss = lin::longitudinal(ss);
-    else if (subset == "lateral") ss = lin::lateral(ss);
-    else if (!subset.empty()) throw std::invalid_argument("--subset: longitudinal or lateral");
+    if (subset == "longitudinal")
+      ss = lin::longitudinal(ss);
+    else if (subset == "lateral")
+      ss = lin::lateral(ss);
+    else if (!subset.empty())
+      throw std::invalid_argument("--subset: longitudinal or lateral");
     const auto ms = lin::modes(ss);
     if (!mat.empty()) lin::write_mat(ss, ms, mat);
     if (!sce.empty()) lin::write_sce(ss, sce);
-    if (json) std::cout << lin::to_json(ss, ms) << "\n";
-    else print_text(ss, ms);
+    if (json)
+      std::cout << lin::to_json(ss, ms) << "\n";
+    else
+      print_text(ss, ms);
     return 0;
   } catch (const LoadError& e) {
     std::cerr << "sortie linearize: " << e.what() << "\n";

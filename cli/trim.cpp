@@ -1,5 +1,7 @@
 // `sortie trim`: trim an aircraft (JSBSim mode preset, standalone trim file, or command-line
 // variables/targets), optionally over an envelope sweep written as CSV.
+#include "trim/trim.h"
+
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -11,7 +13,6 @@
 #include "libfdm/parse/element.h"
 #include "libfdm/sim/simulation.h"
 #include "trim/spec_xml.h"
-#include "trim/trim.h"
 
 namespace sortie::cli {
 
@@ -50,7 +51,8 @@ std::vector<std::string> split(const std::string& s, char sep) {
 
 double num(const std::string& text, const std::string& what) {
   double x;
-  if (!parse_double(text, x)) throw std::invalid_argument(what + ": \"" + text + "\" is not a number");
+  if (!parse_double(text, x))
+    throw std::invalid_argument(what + ": \"" + text + "\" is not a number");
   return x;
 }
 
@@ -59,18 +61,30 @@ TrimArgs parse(const std::vector<std::string>& args) {
   t.run.outputs = false;
   for (const auto& a : args) {
     std::optional<std::string> v;
-    if ((v = opt(a, "--root"))) t.run.root = *v;
-    else if ((v = opt(a, "--aircraft"))) t.run.aircraft = *v;
-    else if ((v = opt(a, "--initfile"))) t.run.initfile = *v;
-    else if ((v = opt(a, "--script"))) t.run.script = *v;
-    else if ((v = opt(a, "--mode"))) t.mode = *v;
-    else if ((v = opt(a, "--spec"))) t.spec_file = *v;
-    else if ((v = opt(a, "--nlf"))) t.nlf = num(*v, "--nlf");
-    else if ((v = opt(a, "--vt"))) t.vt = num(*v, "--vt");
-    else if ((v = opt(a, "--altitude"))) t.altitude = num(*v, "--altitude");
-    else if ((v = opt(a, "--turn-rate"))) t.turn_rate = num(*v, "--turn-rate");
-    else if ((v = opt(a, "--pitch-rate"))) t.pitch_rate = num(*v, "--pitch-rate");
-    else if ((v = opt(a, "--sweep-output"))) t.sweep_csv = *v;
+    if ((v = opt(a, "--root")))
+      t.run.root = *v;
+    else if ((v = opt(a, "--aircraft")))
+      t.run.aircraft = *v;
+    else if ((v = opt(a, "--initfile")))
+      t.run.initfile = *v;
+    else if ((v = opt(a, "--script")))
+      t.run.script = *v;
+    else if ((v = opt(a, "--mode")))
+      t.mode = *v;
+    else if ((v = opt(a, "--spec")))
+      t.spec_file = *v;
+    else if ((v = opt(a, "--nlf")))
+      t.nlf = num(*v, "--nlf");
+    else if ((v = opt(a, "--vt")))
+      t.vt = num(*v, "--vt");
+    else if ((v = opt(a, "--altitude")))
+      t.altitude = num(*v, "--altitude");
+    else if ((v = opt(a, "--turn-rate")))
+      t.turn_rate = num(*v, "--turn-rate");
+    else if ((v = opt(a, "--pitch-rate")))
+      t.pitch_rate = num(*v, "--pitch-rate");
+    else if ((v = opt(a, "--sweep-output")))
+      t.sweep_csv = *v;
     else if ((v = opt(a, "--algorithm"))) {
       t.algorithm = trim::parse_algorithm(*v);
       if (!t.algorithm) throw std::invalid_argument("--algorithm: unknown \"" + *v + "\"");
@@ -86,9 +100,11 @@ TrimArgs parse(const std::vector<std::string>& args) {
       t.vars.push_back(x);
     } else if ((v = opt(a, "--target"))) {  // name=value[:tolerance]
       auto eq = v->rfind('=');
-      if (eq == std::string::npos) throw std::invalid_argument("--target needs name=value[:tolerance]");
+      if (eq == std::string::npos)
+        throw std::invalid_argument("--target needs name=value[:tolerance]");
       auto p = split(v->substr(eq + 1), ':');
-      trim::Target x{v->substr(0, eq), num(p[0], "--target"), p.size() > 1 ? num(p[1], "--target") : 1e-6};
+      trim::Target x{v->substr(0, eq), num(p[0], "--target"),
+                     p.size() > 1 ? num(p[1], "--target") : 1e-6};
       t.targets.push_back(x);
     } else if ((v = opt(a, "--state"))) {  // value:rate:lower:upper
       auto p = split(*v, ':');
@@ -98,26 +114,32 @@ TrimArgs parse(const std::vector<std::string>& args) {
       auto eq = v->find('=');
       auto p = eq == std::string::npos ? std::vector<std::string>{} : split(v->substr(eq + 1), ':');
       if (p.size() != 3) throw std::invalid_argument("--sweep needs name=start:stop:step");
-      t.sweep.push_back({v->substr(0, eq), num(p[0], "--sweep"), num(p[1], "--sweep"), num(p[2], "--sweep")});
-      if (!(t.sweep.back().step > 0.0)) throw std::invalid_argument("--sweep step must be positive");
-    } else if (a == "--json") t.json = true;
-    else if (a == "--verbose") t.verbose = true;
-    else if (a == "--help" || a == "-h") t.help = true;
-    else throw std::invalid_argument("unknown option \"" + a + "\" (see sortie trim --help)");
+      t.sweep.push_back(
+          {v->substr(0, eq), num(p[0], "--sweep"), num(p[1], "--sweep"), num(p[2], "--sweep")});
+      if (!(t.sweep.back().step > 0.0))
+        throw std::invalid_argument("--sweep step must be positive");
+    } else if (a == "--json")
+      t.json = true;
+    else if (a == "--verbose")
+      t.verbose = true;
+    else if (a == "--help" || a == "-h")
+      t.help = true;
+    else
+      throw std::invalid_argument("unknown option \"" + a + "\" (see sortie trim --help)");
   }
   return t;
 }
 
 void usage() {
-  std::cout
-      << "usage: sortie trim --root=DIR (--aircraft=NAME [--initfile=NAME] | --script=FILE)\n"
-         "         [--mode=longitudinal|full|pullup|turn] [--nlf=N] [--spec=TRIMFILE.xml]\n"
-         "         [--vt=FPS] [--altitude=FT] [--turn-rate=RAD_S] [--pitch-rate=RAD_S]\n"
-         "         [--var=NAME:LO:HI[:INIT]]... [--target=NAME=VALUE[:TOL]]...\n"
-         "         [--state=VALUE:RATE:LO:HI]... [--property=NAME=VALUE]...\n"
-         "         [--algorithm=slsqp|cobyla|bobyqa|nelder-mead|auglag]\n"
-         "         [--sweep=NAME=START:STOP:STEP]... [--sweep-output=FILE.csv] [--json] [--verbose]\n"
-         "Exit status 0 when the trim converged, 1 when it failed (the reason is printed).\n";
+  std::cout << "usage: sortie trim --root=DIR (--aircraft=NAME [--initfile=NAME] | --script=FILE)\n"
+               "         [--mode=longitudinal|full|pullup|turn] [--nlf=N] [--spec=TRIMFILE.xml]\n"
+               "         [--vt=FPS] [--altitude=FT] [--turn-rate=RAD_S] [--pitch-rate=RAD_S]\n"
+               "         [--var=NAME:LO:HI[:INIT]]... [--target=NAME=VALUE[:TOL]]...\n"
+               "         [--state=VALUE:RATE:LO:HI]... [--property=NAME=VALUE]...\n"
+               "         [--algorithm=slsqp|cobyla|bobyqa|nelder-mead|auglag]\n"
+               "         [--sweep=NAME=START:STOP:STEP]... [--sweep-output=FILE.csv] [--json] "
+               "[--verbose]\n"
+               "Exit status 0 when the trim converged, 1 when it failed (the reason is printed).\n";
 }
 
 trim::TrimSpec build_spec(const TrimArgs& a, const Model& m, const State& base) {
@@ -150,12 +172,15 @@ void print_json(const trim::TrimResult& r) {
   std::ostringstream o;
   o << "{\"converged\": " << (r.converged ? "true" : "false") << ", \"variables\": {";
   for (std::size_t i = 0; i < r.variables.size(); ++i)
-    o << (i ? ", " : "") << json_string(r.variables[i].first) << ": " << json_number(r.variables[i].second);
+    o << (i ? ", " : "") << json_string(r.variables[i].first) << ": "
+      << json_number(r.variables[i].second);
   o << "}, \"residuals\": {";
   for (std::size_t i = 0; i < r.residuals.size(); ++i)
-    o << (i ? ", " : "") << json_string(r.residuals[i].first) << ": " << json_number(r.residuals[i].second);
+    o << (i ? ", " : "") << json_string(r.residuals[i].first) << ": "
+      << json_number(r.residuals[i].second);
   o << "}, \"active_bounds\": [";
-  for (std::size_t i = 0; i < r.active_bounds.size(); ++i) o << (i ? ", " : "") << json_string(r.active_bounds[i]);
+  for (std::size_t i = 0; i < r.active_bounds.size(); ++i)
+    o << (i ? ", " : "") << json_string(r.active_bounds[i]);
   o << "], \"iterations\": " << r.iterations << ", \"starts\": " << r.starts_used
     << ", \"seconds\": " << json_number(r.seconds) << ", \"cost\": " << json_number(r.cost);
   if (!r.converged) o << ", \"reason\": " << json_string(r.reason);
@@ -221,7 +246,8 @@ int trim_sweep(const TrimArgs& a, Simulation& sim, trim::TrimSpec spec) {
   std::size_t total = 1;
   for (const auto& ax : a.sweep) {
     values.emplace_back();
-    for (double x = ax.start; x <= ax.stop + 1e-9 * std::abs(ax.step); x += ax.step) values.back().push_back(x);
+    for (double x = ax.start; x <= ax.stop + 1e-9 * std::abs(ax.step); x += ax.step)
+      values.back().push_back(x);
     total *= values.back().size();
   }
   std::ofstream file;
@@ -240,10 +266,14 @@ int trim_sweep(const TrimArgs& a, Simulation& sim, trim::TrimSpec spec) {
       point[i] = values[i][rem % values[i].size()];
       rem /= values[i].size();
       const auto& name = a.sweep[i].name;
-      if (name == "vt") s.vt_fps = point[i];
-      else if (name == "altitude") s.h_sl_ft = point[i];
-      else if (auto id = m.props.find(name)) base.v[*id] = point[i];
-      else throw std::invalid_argument("--sweep: unknown property \"" + name + "\"");
+      if (name == "vt")
+        s.vt_fps = point[i];
+      else if (name == "altitude")
+        s.h_sl_ft = point[i];
+      else if (auto id = m.props.find(name))
+        base.v[*id] = point[i];
+      else
+        throw std::invalid_argument("--sweep: unknown property \"" + name + "\"");
     }
     for (auto& v : s.variables)
       for (const auto& [n, x] : warm)

@@ -58,17 +58,19 @@ std::string to_json(const StateSpace& ss, const std::vector<Mode>& ms) {
   std::ostringstream o;
   o << "{\"name\": " << jstr(ss.name) << ", \"states\": " << jlist(ss.states)
     << ", \"inputs\": " << jlist(ss.inputs) << ", \"outputs\": " << jlist(ss.outputs)
-    << ", \"units\": {\"states\": " << jlist(ss.state_units) << ", \"inputs\": " << jlist(ss.input_units)
-    << ", \"outputs\": " << jlist(ss.output_units) << "}"
+    << ", \"units\": {\"states\": " << jlist(ss.state_units)
+    << ", \"inputs\": " << jlist(ss.input_units) << ", \"outputs\": " << jlist(ss.output_units)
+    << "}"
     << ", \"x0\": " << jvector(ss.x0) << ", \"u0\": " << jvector(ss.u0)
     << ", \"A\": " << jmatrix(ss.A) << ", \"B\": " << jmatrix(ss.B) << ", \"C\": " << jmatrix(ss.C)
     << ", \"D\": " << jmatrix(ss.D) << ", \"modes\": [";
   for (std::size_t i = 0; i < ms.size(); ++i) {
     const Mode& m = ms[i];
-    o << (i ? ", " : "") << "{\"name\": " << jstr(m.name) << ", \"real\": " << jnum(m.eigenvalue.real())
-      << ", \"imag\": " << jnum(m.eigenvalue.imag()) << ", \"natural_frequency\": " << jnum(m.natural_frequency)
-      << ", \"damping\": " << jnum(m.damping) << ", \"period\": " << jnum(m.period)
-      << ", \"" << (m.unstable ? "time_to_double" : "time_to_half") << "\": " << jnum(m.time_to_half) << "}";
+    o << (i ? ", " : "") << "{\"name\": " << jstr(m.name)
+      << ", \"real\": " << jnum(m.eigenvalue.real()) << ", \"imag\": " << jnum(m.eigenvalue.imag())
+      << ", \"natural_frequency\": " << jnum(m.natural_frequency)
+      << ", \"damping\": " << jnum(m.damping) << ", \"period\": " << jnum(m.period) << ", \""
+      << (m.unstable ? "time_to_double" : "time_to_half") << "\": " << jnum(m.time_to_half) << "}";
   }
   o << "]}";
   return o.str();
@@ -105,7 +107,8 @@ void mat_names(mat_t* f, const char* name, const std::vector<std::string>& names
 
 }  // namespace
 
-void write_mat(const StateSpace& ss, const std::vector<Mode>& ms, const std::filesystem::path& file) {
+void write_mat(const StateSpace& ss, const std::vector<Mode>& ms,
+               const std::filesystem::path& file) {
   std::unique_ptr<mat_t, MatCloser> f(Mat_CreateVer(file.c_str(), nullptr, MAT_FT_MAT5));
   if (!f) throw std::runtime_error("cannot create " + file.string());
   mat_matrix(f.get(), "A", ss.A);
@@ -116,7 +119,8 @@ void write_mat(const StateSpace& ss, const std::vector<Mode>& ms, const std::fil
   mat_matrix(f.get(), "u0", ss.u0);
   Eigen::MatrixXd ev(static_cast<long>(ms.size()), 4);
   for (std::size_t i = 0; i < ms.size(); ++i)
-    ev.row(static_cast<long>(i)) << ms[i].eigenvalue.real(), ms[i].eigenvalue.imag(), ms[i].natural_frequency, ms[i].damping;
+    ev.row(static_cast<long>(i)) << ms[i].eigenvalue.real(), ms[i].eigenvalue.imag(),
+        ms[i].natural_frequency, ms[i].damping;
   mat_matrix(f.get(), "modes", ev);
   mat_names(f.get(), "states", ss.states);
   mat_names(f.get(), "inputs", ss.inputs);

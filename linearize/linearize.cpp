@@ -15,17 +15,17 @@ using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
 enum Flight { kVt, kAlpha, kTheta, kQ, kBeta, kPhi, kP, kPsi, kR, kLat, kLon, kAlt, kFlightCount };
-constexpr const char* kFlightNames[] = {"Vt", "Alpha", "Theta", "Q", "Beta", "Phi",
-                                        "P", "Psi", "R", "Latitude", "Longitude", "Alt"};
-constexpr const char* kFlightUnits[] = {"ft/s", "rad", "rad", "rad/s", "rad", "rad",
-                                        "rad/s", "rad", "rad/s", "rad", "rad", "ft"};
+constexpr const char* kFlightNames[] = {"Vt", "Alpha", "Theta", "Q",        "Beta",      "Phi",
+                                        "P",  "Psi",   "R",     "Latitude", "Longitude", "Alt"};
+constexpr const char* kFlightUnits[] = {"ft/s",  "rad", "rad",   "rad/s", "rad", "rad",
+                                        "rad/s", "rad", "rad/s", "rad",   "rad", "ft"};
 
 // The flight states of an evaluated state (geocentric latitude, as JSBSim's state space).
 std::array<double, kFlightCount> flight_of(const Model& m, const State& s) {
   const auto& v = s.v;
   const CoreSlots& k = m.s;
-  return {v[k.vt], v[k.alpha], v[k.theta], v[k.q], v[k.beta], v[k.phi], v[k.p], v[k.psi], v[k.r],
-          v[k.lat_gc_rad], v[k.lon_rad], v[k.h_sl]};
+  return {v[k.vt], v[k.alpha], v[k.theta], v[k.q],          v[k.beta],    v[k.phi],
+          v[k.p],  v[k.psi],   v[k.r],     v[k.lat_gc_rad], v[k.lon_rad], v[k.h_sl]};
 }
 
 // Write the flight states into the EOM state (Earth-relative rates, wind kept).
@@ -62,20 +62,30 @@ std::array<double, kFlightCount> flight_rates(const Model& m, const State& s) {
   const double adot = (u * wd - w * ud) / uw2;
   const double bdot = (vd * vt - vv * vtdot) / (vt * std::sqrt(uw2));
   const double radius = v[k.radius];
-  return {vtdot, adot, v[k.thetadot], v[k.qdot], bdot, v[k.phidot], v[k.pdot], v[k.psidot],
-          v[k.rdot], v[k.v_north] / radius, v[k.v_east] / (radius * std::cos(v[k.lat_gc_rad])),
+  return {vtdot,
+          adot,
+          v[k.thetadot],
+          v[k.qdot],
+          bdot,
+          v[k.phidot],
+          v[k.pdot],
+          v[k.psidot],
+          v[k.rdot],
+          v[k.v_north] / radius,
+          v[k.v_east] / (radius * std::cos(v[k.lat_gc_rad])),
           v[k.hdot]};
 }
 
 struct Layout {
-  std::vector<int> flight;          // flight index per state (-1: a property state)
-  std::vector<PropId> prop, rate;   // property states
+  std::vector<int> flight;         // flight index per state (-1: a property state)
+  std::vector<PropId> prop, rate;  // property states
   std::vector<PropId> inputs, outputs;
 };
 
 PropId require(const Model& m, const std::string& name) {
   auto id = m.props.find(name);
-  if (!id || !m.props.info(*id).defined) throw std::invalid_argument("linearize: unknown property \"" + name + "\"");
+  if (!id || !m.props.info(*id).defined)
+    throw std::invalid_argument("linearize: unknown property \"" + name + "\"");
   return *id;
 }
 
@@ -86,7 +96,8 @@ void eval_point(const Model& m, const State& base, const Layout& L, const Eigen:
   auto f = flight_of(m, base);
   for (std::size_t i = 0; i < L.flight.size(); ++i)
     if (L.flight[i] >= 0) f[L.flight[i]] = x[static_cast<long>(i)];
-  for (std::size_t i = 0; i < L.prop.size(); ++i) s.v[L.prop[i]] = x[static_cast<long>(L.flight.size() - L.prop.size() + i)];
+  for (std::size_t i = 0; i < L.prop.size(); ++i)
+    s.v[L.prop[i]] = x[static_cast<long>(L.flight.size() - L.prop.size() + i)];
   for (std::size_t i = 0; i < L.inputs.size(); ++i) s.v[L.inputs[i]] = uu[static_cast<long>(i)];
   set_flight(m, f, s);
   evaluate(m, s);
@@ -114,7 +125,9 @@ StateSpace linearize(const Model& m, const State& point, const Selection& sel) {
     int idx = -1;
     for (int i = 0; i < kFlightCount; ++i)
       if (n == kFlightNames[i]) idx = i;
-    if (idx < 0) throw std::invalid_argument("linearize: unknown state \"" + n + "\" (Vt Alpha Theta Q Beta Phi P Psi R Latitude Longitude Alt)");
+    if (idx < 0)
+      throw std::invalid_argument("linearize: unknown state \"" + n +
+                                  "\" (Vt Alpha Theta Q Beta Phi P Psi R Latitude Longitude Alt)");
     L.flight.push_back(idx);
     ss.states.push_back(n);
     ss.state_units.push_back(kFlightUnits[idx]);
@@ -146,7 +159,8 @@ StateSpace linearize(const Model& m, const State& point, const Selection& sel) {
   ss.x0.resize(nx);
   for (long i = 0; i < nx; ++i) {
     const std::size_t iu = static_cast<std::size_t>(i);
-    ss.x0[i] = L.flight[iu] >= 0 ? f0[L.flight[iu]] : point.v[L.prop[iu - (L.flight.size() - L.prop.size())]];
+    ss.x0[i] = L.flight[iu] >= 0 ? f0[L.flight[iu]]
+                                 : point.v[L.prop[iu - (L.flight.size() - L.prop.size())]];
   }
   ss.u0.resize(nu);
   for (long i = 0; i < nu; ++i) ss.u0[i] = point.v[L.inputs[static_cast<std::size_t>(i)]];
@@ -161,7 +175,8 @@ StateSpace linearize(const Model& m, const State& point, const Selection& sel) {
   // Central difference in one variable (column j of [x u]); Richardson combines h and h/2.
   auto column = [&](bool is_input, long j, Eigen::VectorXd& dxd, Eigen::VectorXd& dy) {
     const double v0 = is_input ? ss.u0[j] : ss.x0[j];
-    const double floor = is_input ? 1.0 : (ss.state_units[static_cast<std::size_t>(j)] == "ft" ? 100.0 : 1.0);
+    const double floor =
+        is_input ? 1.0 : (ss.state_units[static_cast<std::size_t>(j)] == "ft" ? 100.0 : 1.0);
     const double h = sel.relative_step * std::max(std::abs(v0), floor);
     auto diff = [&](double step, Eigen::VectorXd& a, Eigen::VectorXd& b) {
       Eigen::VectorXd x = ss.x0, u = ss.u0, xp, yp, xm, ym;
@@ -207,8 +222,12 @@ StateSpace subset(const StateSpace& ss, const std::vector<std::string>& states,
   const bool y_is_x = ss.outputs == ss.states;
   StateSpace out;
   out.name = ss.name;
-  for (long i : xi) out.states.push_back(ss.states[static_cast<std::size_t>(i)]), out.state_units.push_back(ss.state_units[static_cast<std::size_t>(i)]);
-  for (long i : ui) out.inputs.push_back(ss.inputs[static_cast<std::size_t>(i)]), out.input_units.push_back(ss.input_units[static_cast<std::size_t>(i)]);
+  for (long i : xi)
+    out.states.push_back(ss.states[static_cast<std::size_t>(i)]),
+        out.state_units.push_back(ss.state_units[static_cast<std::size_t>(i)]);
+  for (long i : ui)
+    out.inputs.push_back(ss.inputs[static_cast<std::size_t>(i)]),
+        out.input_units.push_back(ss.input_units[static_cast<std::size_t>(i)]);
   std::vector<long> yi;
   if (y_is_x) {
     yi = xi;
@@ -219,9 +238,15 @@ StateSpace subset(const StateSpace& ss, const std::vector<std::string>& states,
     out.outputs = ss.outputs;
     out.output_units = ss.output_units;
   }
-  const long nx = static_cast<long>(xi.size()), nu = static_cast<long>(ui.size()), ny = static_cast<long>(yi.size());
-  out.A.resize(nx, nx); out.B.resize(nx, nu); out.C.resize(ny, nx); out.D.resize(ny, nu);
-  out.x0.resize(nx); out.u0.resize(nu); out.y0.resize(ny);
+  const long nx = static_cast<long>(xi.size()), nu = static_cast<long>(ui.size()),
+             ny = static_cast<long>(yi.size());
+  out.A.resize(nx, nx);
+  out.B.resize(nx, nu);
+  out.C.resize(ny, nx);
+  out.D.resize(ny, nu);
+  out.x0.resize(nx);
+  out.u0.resize(nu);
+  out.y0.resize(ny);
   for (long r = 0; r < nx; ++r) {
     out.x0[r] = ss.x0[xi[r]];
     for (long c = 0; c < nx; ++c) out.A(r, c) = ss.A(xi[r], xi[c]);
@@ -244,7 +269,8 @@ StateSpace longitudinal(const StateSpace& ss) {
 }
 
 StateSpace lateral(const StateSpace& ss) {
-  return subset(ss, {"Beta", "Phi", "P", "Psi", "R"}, {"fcs/aileron-cmd-norm", "fcs/rudder-cmd-norm"});
+  return subset(ss, {"Beta", "Phi", "P", "Psi", "R"},
+                {"fcs/aileron-cmd-norm", "fcs/rudder-cmd-norm"});
 }
 
 }  // namespace sortie::lin

@@ -17,8 +17,8 @@ namespace sortie::lin {
 
 struct Selection {
   // Flight states by JSBSim name (Vt Alpha Theta Q Beta Phi P Psi R Latitude Longitude Alt).
-  std::vector<std::string> states = {"Vt", "Alpha", "Theta", "Q", "Beta", "Phi",
-                                     "P", "Psi", "R", "Latitude", "Longitude", "Alt"};
+  std::vector<std::string> states = {"Vt", "Alpha", "Theta", "Q",        "Beta",      "Phi",
+                                     "P",  "Psi",   "R",     "Latitude", "Longitude", "Alt"};
   // States the model carries as properties, with the property holding their rate.
   std::vector<std::pair<std::string, std::string>> property_states;
   std::vector<std::string> inputs = {"fcs/throttle-cmd-norm", "fcs/aileron-cmd-norm",
@@ -43,7 +43,7 @@ struct Mode {
   double period = 0.0;              // [s], 0 for a real root
   double time_to_half = 0.0;        // [s] (stable), or time to double (unstable)
   bool unstable = false;
-  std::string name;                 // short period, phugoid, dutch roll, roll subsidence, spiral, ...
+  std::string name;  // short period, phugoid, dutch roll, roll subsidence, spiral, ...
 };
 
 // Throws std::invalid_argument for unknown state names or properties.
@@ -58,7 +58,8 @@ StateSpace subset(const StateSpace& ss, const std::vector<std::string>& states,
 std::vector<Mode> modes(const StateSpace& ss);
 
 std::string to_json(const StateSpace& ss, const std::vector<Mode>& modes);
-void write_mat(const StateSpace& ss, const std::vector<Mode>& modes, const std::filesystem::path& file);
+void write_mat(const StateSpace& ss, const std::vector<Mode>& modes,
+               const std::filesystem::path& file);
 // JSBSim's <aircraft>_lin.sce (Scicoslab syslin), in JSBSim's layout.
 void write_sce(const StateSpace& ss, const std::filesystem::path& file);
 

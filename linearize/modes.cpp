@@ -28,7 +28,11 @@ std::vector<Mode> modes(const StateSpace& ss) {
   Eigen::EigenSolver<Eigen::MatrixXd> es(ss.A);
   const auto lam = es.eigenvalues();
   const auto vec = es.eigenvectors();
-  struct Item { Mode m; double lat_share; std::string dominant; };
+  struct Item {
+    Mode m;
+    double lat_share;
+    std::string dominant;
+  };
   std::vector<Item> items;
   for (long k = 0; k < lam.size(); ++k) {
     if (lam[k].imag() < 0.0) continue;  // one of each conjugate pair
@@ -58,18 +62,28 @@ std::vector<Mode> modes(const StateSpace& ss) {
     const bool osc = it.m.eigenvalue.imag() > 1e-9;
     const bool zero = std::abs(it.m.eigenvalue) < 1e-6;
     const bool lat = it.lat_share > 0.5;
-    if (zero) it.m.name = "neutral (" + it.dominant + ")";
-    else if (osc && lat) it.m.name = "dutch roll";
-    else if (osc) lon_osc.push_back(&it);
-    else if (lat) lat_real.push_back(&it);
-    else it.m.name = "longitudinal real (" + it.dominant + ")";
+    if (zero)
+      it.m.name = "neutral (" + it.dominant + ")";
+    else if (osc && lat)
+      it.m.name = "dutch roll";
+    else if (osc)
+      lon_osc.push_back(&it);
+    else if (lat)
+      lat_real.push_back(&it);
+    else
+      it.m.name = "longitudinal real (" + it.dominant + ")";
   }
-  std::sort(lon_osc.begin(), lon_osc.end(), [](Item* a, Item* b) { return a->m.natural_frequency > b->m.natural_frequency; });
+  std::sort(lon_osc.begin(), lon_osc.end(),
+            [](Item* a, Item* b) { return a->m.natural_frequency > b->m.natural_frequency; });
   for (std::size_t i = 0; i < lon_osc.size(); ++i)
-    lon_osc[i]->m.name = i == 0 ? "short period" : (i + 1 == lon_osc.size() ? "phugoid" : "longitudinal oscillation");
-  std::sort(lat_real.begin(), lat_real.end(), [](Item* a, Item* b) { return std::abs(a->m.eigenvalue) > std::abs(b->m.eigenvalue); });
+    lon_osc[i]->m.name = i == 0
+                             ? "short period"
+                             : (i + 1 == lon_osc.size() ? "phugoid" : "longitudinal oscillation");
+  std::sort(lat_real.begin(), lat_real.end(),
+            [](Item* a, Item* b) { return std::abs(a->m.eigenvalue) > std::abs(b->m.eigenvalue); });
   for (std::size_t i = 0; i < lat_real.size(); ++i)
-    lat_real[i]->m.name = i == 0 ? "roll subsidence" : (i + 1 == lat_real.size() ? "spiral" : "lateral real");
+    lat_real[i]->m.name =
+        i == 0 ? "roll subsidence" : (i + 1 == lat_real.size() ? "spiral" : "lateral real");
   for (auto& it : items) out.push_back(it.m);
   return out;
 }

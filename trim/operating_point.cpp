@@ -47,8 +47,7 @@ void apply_operating_point(const Model& m, const OperatingPoint& op, State& s) {
   // Euler rates to body rates (3-2-1).
   const double sphi = std::sin(op.phi), cphi = std::cos(op.phi);
   const double sth = std::sin(op.theta), cth = std::cos(op.theta);
-  const Vector3d pqr(op.phidot - op.psidot * sth,
-                     op.thetadot * cphi + op.psidot * sphi * cth,
+  const Vector3d pqr(op.phidot - op.psidot * sth, op.thetadot * cphi + op.psidot * sphi * cth,
                      -op.thetadot * sphi + op.psidot * cphi * cth);
   s.x.w_bi = pqr + Ti2b * omega;
 }

@@ -69,7 +69,8 @@ TrimSpec preset(const Model& m, const State& base, const std::string& mode, doub
     s.phi = std::acos(1.0 / target_nlf);
     s.psidot = vt > 0.0 ? g * std::tan(*s.phi) / vt : 0.0;
   } else if (mode == "ground") {
-    throw std::invalid_argument("trim: the ground trim needs ground reactions (gear), not built yet");
+    throw std::invalid_argument(
+        "trim: the ground trim needs ground reactions (gear), not built yet");
   } else {
     throw std::invalid_argument("trim: unknown mode \"" + mode +
                                 "\" (longitudinal, full, pullup, turn, ground)");

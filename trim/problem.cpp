@@ -15,8 +15,8 @@ struct Shorthand {
   double scale;  // a typical size, for weighting
 };
 constexpr Shorthand kShorthands[] = {
-    {"udot", "accelerations/udot-ft_sec2", 1.0}, {"vdot", "accelerations/vdot-ft_sec2", 1.0},
-    {"wdot", "accelerations/wdot-ft_sec2", 1.0}, {"pdot", "accelerations/pdot-rad_sec2", 0.1},
+    {"udot", "accelerations/udot-ft_sec2", 1.0},  {"vdot", "accelerations/vdot-ft_sec2", 1.0},
+    {"wdot", "accelerations/wdot-ft_sec2", 1.0},  {"pdot", "accelerations/pdot-rad_sec2", 0.1},
     {"qdot", "accelerations/qdot-rad_sec2", 0.1}, {"rdot", "accelerations/rdot-rad_sec2", 0.1},
 };
 
@@ -25,7 +25,8 @@ PropId find_property(const Model& m, const std::string& name, bool writable) {
   if (!id || !m.props.info(*id).defined)
     throw std::invalid_argument("trim: unknown property \"" + name + "\"");
   if (writable && !(m.props.info(*id).flags & kWrite))
-    throw std::invalid_argument("trim: property \"" + name + "\" is read-only and cannot be a free variable");
+    throw std::invalid_argument("trim: property \"" + name +
+                                "\" is read-only and cannot be a free variable");
   return *id;
 }
 
@@ -66,7 +67,8 @@ Problem::Problem(const Model& m, const State& base, const TrimSpec& spec)
     const double current = s.op >= 0 ? *op_field(op_, s.op) : base.v[s.prop];
     s.initial = std::clamp(v.initial.value_or(current), s.lo, s.hi);
     for (const auto& other : vars_)
-      if (other.name == s.name) throw std::invalid_argument("trim: variable \"" + v.name + "\" given twice");
+      if (other.name == s.name)
+        throw std::invalid_argument("trim: variable \"" + v.name + "\" given twice");
     vars_.push_back(s);
   };
   auto add_target = [&](const Target& t, double scale) {

@@ -11,7 +11,7 @@ namespace sortie::trim::detail {
 
 struct VarSlot {
   std::string name;
-  int op = -1;          // 0 alpha, 1 beta, 2 phi, 3 theta; -1: a property
+  int op = -1;  // 0 alpha, 1 beta, 2 phi, 3 theta; -1: a property
   PropId prop = kNoProp;
   double lo = 0.0, hi = 1.0;
   double initial = 0.0;  // unscaled
@@ -32,7 +32,9 @@ class Problem {
   const std::vector<VarSlot>& vars() const { return vars_; }
   const std::vector<TargetSlot>& targets() const { return targets_; }
   std::vector<double> initial_scaled() const;
-  double unscale(std::size_t i, double xs) const { return vars_[i].lo + xs * (vars_[i].hi - vars_[i].lo); }
+  double unscale(std::size_t i, double xs) const {
+    return vars_[i].lo + xs * (vars_[i].hi - vars_[i].lo);
+  }
 
   // Evaluate at scaled x: weighted residuals (reached - wanted) / scale into r (size m()).
   // False when the evaluation is not finite.

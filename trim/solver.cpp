@@ -1,9 +1,8 @@
 // The search: NLopt from one or more starts, then Gauss-Newton polish on the weighted residuals.
-#include <nlopt.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <nlopt.hpp>
 #include <sstream>
 
 #include "libfdm/sim/dynamics.h"
@@ -16,11 +15,16 @@ using Clock = std::chrono::steady_clock;
 
 const char* to_string(Algorithm a) {
   switch (a) {
-    case Algorithm::kSlsqp: return "slsqp";
-    case Algorithm::kCobyla: return "cobyla";
-    case Algorithm::kBobyqa: return "bobyqa";
-    case Algorithm::kNelderMead: return "nelder-mead";
-    case Algorithm::kAuglag: return "auglag";
+    case Algorithm::kSlsqp:
+      return "slsqp";
+    case Algorithm::kCobyla:
+      return "cobyla";
+    case Algorithm::kBobyqa:
+      return "bobyqa";
+    case Algorithm::kNelderMead:
+      return "nelder-mead";
+    case Algorithm::kAuglag:
+      return "auglag";
   }
   return "?";
 }
@@ -104,11 +108,21 @@ struct Search {
     start_best = 1e300;
     nlopt::algorithm alg = nlopt::LD_SLSQP;
     switch (spec.algorithm) {
-      case Algorithm::kSlsqp: alg = nlopt::LD_SLSQP; break;
-      case Algorithm::kCobyla: alg = nlopt::LN_COBYLA; break;
-      case Algorithm::kBobyqa: alg = n >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA; break;
-      case Algorithm::kNelderMead: alg = nlopt::LN_NELDERMEAD; break;
-      case Algorithm::kAuglag: alg = nlopt::AUGLAG; break;
+      case Algorithm::kSlsqp:
+        alg = nlopt::LD_SLSQP;
+        break;
+      case Algorithm::kCobyla:
+        alg = nlopt::LN_COBYLA;
+        break;
+      case Algorithm::kBobyqa:
+        alg = n >= 2 ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA;
+        break;
+      case Algorithm::kNelderMead:
+        alg = nlopt::LN_NELDERMEAD;
+        break;
+      case Algorithm::kAuglag:
+        alg = nlopt::AUGLAG;
+        break;
     }
     nlopt::opt opt(alg, static_cast<unsigned>(n));
     if (spec.algorithm == Algorithm::kAuglag) {
@@ -145,8 +159,9 @@ struct Search {
     for (int it = 0; it < 30 && Clock::now() < deadline; ++it) {
       if (p.within_tolerance(r.data()) && c < 1e-24) break;
       if (!p.jacobian(x.data(), 1e-6, J)) return;
-      Eigen::MatrixXd A = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-          J.data(), static_cast<long>(m), static_cast<long>(n));
+      Eigen::MatrixXd A =
+          Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+              J.data(), static_cast<long>(m), static_cast<long>(n));
       Eigen::VectorXd b = -Eigen::Map<Eigen::VectorXd>(r.data(), static_cast<long>(m));
       // Columns of variables pinned at a bound and pushed outward are dropped.
       Eigen::VectorXd dx = A.completeOrthogonalDecomposition().solve(b);
@@ -221,8 +236,8 @@ std::string describe_failure(Problem& p, const std::vector<double>& x, bool out_
   const auto& t = p.targets()[worst];
   os.precision(6);
   os << "could not meet target " << t.name << " = " << t.value << ": best reached "
-     << p.state().v[t.prop] << " (residual " << r[worst] * t.scale << ", tolerance "
-     << t.tolerance << ")";
+     << p.state().v[t.prop] << " (residual " << r[worst] * t.scale << ", tolerance " << t.tolerance
+     << ")";
   if (!active.empty()) {
     os << "; at their bounds:";
     for (const auto& a : active) os << " " << a;
@@ -236,7 +251,8 @@ std::string describe_failure(Problem& p, const std::vector<double>& x, bool out_
 
 }  // namespace
 
-TrimResult solve(const Model& m, const State& base, const TrimSpec& spec, const Progress& progress) {
+TrimResult solve(const Model& m, const State& base, const TrimSpec& spec,
+                 const Progress& progress) {
   const auto t0 = Clock::now();
   Problem p(m, base, spec);
   const auto budget =

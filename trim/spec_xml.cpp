@@ -46,7 +46,8 @@ TrimSpec parse_trim_element(const Element& el, const Model& m, const State& base
   }
   if (const std::string* a = el.attr("algorithm")) {
     auto alg = parse_algorithm(*a);
-    if (!alg) el.fail("unknown trim algorithm \"" + *a + "\" (slsqp, cobyla, bobyqa, nelder-mead, auglag)");
+    if (!alg)
+      el.fail("unknown trim algorithm \"" + *a + "\" (slsqp, cobyla, bobyqa, nelder-mead, auglag)");
     s.algorithm = *alg;
   }
   s.starts = static_cast<int>(el.attr_number_or("starts", s.starts));
@@ -54,7 +55,10 @@ TrimSpec parse_trim_element(const Element& el, const Model& m, const State& base
   s.max_evaluations = static_cast<int>(el.attr_number_or("max_evaluations", s.max_evaluations));
   read_fixed(el, s);
   for (const Element* v : el.children_named("variable")) {
-    Variable x{v->attr_or("name", ""), v->attr_number_or("lower", -1.0), v->attr_number_or("upper", 1.0), {}};
+    Variable x{v->attr_or("name", ""),
+               v->attr_number_or("lower", -1.0),
+               v->attr_number_or("upper", 1.0),
+               {}};
     if (x.name.empty()) v->fail("<variable> needs name=");
     if (v->has_attr("initial")) x.initial = v->attr_number("initial");
     if (!(x.upper > x.lower)) v->fail("<variable> needs lower < upper");
@@ -67,7 +71,8 @@ TrimSpec parse_trim_element(const Element& el, const Model& m, const State& base
     if (s.variables.back().name == "beta") s.beta.reset();
   }
   for (const Element* t : el.children_named("target")) {
-    Target x{t->attr_or("name", ""), t->attr_number_or("value", 0.0), t->attr_number_or("tolerance", 1e-6)};
+    Target x{t->attr_or("name", ""), t->attr_number_or("value", 0.0),
+             t->attr_number_or("tolerance", 1e-6)};
     if (x.name.empty()) t->fail("<target> needs name=");
     upsert(s.targets, std::move(x));
   }

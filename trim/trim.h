@@ -63,32 +63,33 @@ struct TrimSpec {
   std::vector<ExtraState> states;
   // Fixed conditions; unset ones keep the base state's value.
   std::optional<double> vt_fps, h_sl_ft, psi;
-  std::optional<double> alpha, beta, phi, theta;  // when not free
+  std::optional<double> alpha, beta, phi, theta;      // when not free
   double phidot = 0.0, thetadot = 0.0, psidot = 0.0;  // [rad/s]
   Algorithm algorithm = Algorithm::kSlsqp;
-  int max_evaluations = 3000;   // optimiser objective calls per start
-  double max_seconds = 5.0;     // all starts together
-  int starts = 6;               // multi-start when a start fails
-  bool polish = true;           // Gauss-Newton steps after the optimiser
+  int max_evaluations = 3000;  // optimiser objective calls per start
+  double max_seconds = 5.0;    // all starts together
+  int starts = 6;              // multi-start when a start fails
+  bool polish = true;          // Gauss-Newton steps after the optimiser
 };
 
 // JSBSim's trim modes on this specification (longitudinal, full, pullup, turn; ground needs
 // the gear of issue 3 and throws). target_nlf: JSBSim's <targetNlf> for pullup and turn.
 // Throws std::invalid_argument for an unknown mode or missing controls.
-TrimSpec preset(const Model& m, const State& base, const std::string& mode, double target_nlf = 1.0);
+TrimSpec preset(const Model& m, const State& base, const std::string& mode,
+                double target_nlf = 1.0);
 
 struct TrimResult {
   bool converged = false;
-  std::string reason;  // empty when converged
+  std::string reason;                                     // empty when converged
   std::vector<std::pair<std::string, double>> variables;  // name -> trimmed value
   std::vector<std::pair<std::string, double>> residuals;  // target -> reached - wanted
-  std::vector<std::string> active_bounds;  // "name=lower" / "name=upper"
-  int iterations = 0;   // objective evaluations (all starts)
+  std::vector<std::string> active_bounds;                 // "name=lower" / "name=upper"
+  int iterations = 0;                                     // objective evaluations (all starts)
   int starts_used = 0;
   double seconds = 0.0;
-  double cost = 0.0;    // sum of squared scaled residuals
+  double cost = 0.0;  // sum of squared scaled residuals
   OperatingPoint point;
-  State state;          // the trimmed state, evaluated
+  State state;  // the trimmed state, evaluated
 };
 
 using Progress = std::function<void(int evaluation, double cost, const std::vector<double>& x)>;

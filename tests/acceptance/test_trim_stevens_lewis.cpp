@@ -58,8 +58,12 @@ trim::TrimSpec f16_spec(const Case& c) {
                  {"theta", -1.5, 1.5, 0.05}};
   // The power lag: its value free, its rate held at zero (book PDOT).
   s.states = {{"propulsion/engine/power-pct", "propulsion/engine/power-rate-pct_sec", 0.0, 110.0}};
-  s.targets = {{"udot", 0.0, 1e-6}, {"vdot", 0.0, 1e-6}, {"wdot", 0.0, 1e-6},
-               {"pdot", 0.0, 1e-7}, {"qdot", 0.0, 1e-7}, {"rdot", 0.0, 1e-7},
+  s.targets = {{"udot", 0.0, 1e-6},
+               {"vdot", 0.0, 1e-6},
+               {"wdot", 0.0, 1e-6},
+               {"pdot", 0.0, 1e-7},
+               {"qdot", 0.0, 1e-7},
+               {"rdot", 0.0, 1e-7},
                {"flight-path/gamma-rad", c.at("gamma") * 3.14159265358979323846 / 180.0, 1e-9}};
   s.thetadot = c.at("pitch_rate");
   s.psidot = c.at("turn_rate");
@@ -82,8 +86,8 @@ double value_of(const trim::TrimResult& r, const std::string& name) {
 }
 
 TEST(TrimStevensLewis, Table363) {
-  const auto cases =
-      read_cases(test::reference_dir() / "stevens-lewis-f16" / "archimedes_trim_cases_table_3.6-3.yaml");
+  const auto cases = read_cases(test::reference_dir() / "stevens-lewis-f16" /
+                                "archimedes_trim_cases_table_3.6-3.yaml");
   ASSERT_EQ(cases.size(), 5u);
   RunOptions o;
   o.root = test::source_dir();

@@ -48,7 +48,8 @@ TEST(LinearizeF16, KinematicRowsAndRichardson) {
   sel.property_states = {{"propulsion/engine/power-pct", "propulsion/engine/power-rate-pct_sec"}};
   const lin::StateSpace ss = lin::linearize(t.sim.model(), t.r.state, sel);
   ASSERT_EQ(ss.A.rows(), 13);
-  const long th = index_of(ss.states, "Theta"), q = index_of(ss.states, "Q"), alt = index_of(ss.states, "Alt");
+  const long th = index_of(ss.states, "Theta"), q = index_of(ss.states, "Q"),
+             alt = index_of(ss.states, "Alt");
   const long vt = index_of(ss.states, "Vt"), al = index_of(ss.states, "Alpha");
   // theta-dot = q cos(phi) - r sin(phi): 1 at phi = 0.
   EXPECT_NEAR(ss.A(th, q), 1.0, 1e-7);
