@@ -39,7 +39,6 @@ int main(int argc, char** argv) {
   int failed = 0;
   std::vector<std::pair<std::string, double>> warm;
   lin::Selection sel;
-  sel.property_states = {{"propulsion/engine/power-pct", "propulsion/engine/power-rate-pct_sec"}};
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       trim::TrimSpec s = base;
@@ -70,6 +69,6 @@ int main(int argc, char** argv) {
   std::printf("median trim time, warm-started: %.3f ms (median %.0f evaluations)\n",
               1e3 * median(warm_t), median(ev));
   std::printf("median trim time, cold-started: %.3f ms\n", 1e3 * median(cold_t));
-  std::printf("median linearization time (13 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
+  std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
   return failed == 0 ? 0 : 1;
 }

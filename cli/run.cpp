@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "cli/trim_hooks.h"
 #include "libfdm/parse/element.h"
 #include "libfdm/sim/simulation.h"
 
@@ -106,6 +107,7 @@ int run_parsed(const ParsedRun& p) {
       return 0;
     }
     sim.console = [](const std::string& text) { std::cout << text; };
+    install_trim_hooks(sim, p.options.output_dir.empty() ? p.options.root : p.options.output_dir);
     const auto t0 = std::chrono::steady_clock::now();
     const RunStatus st = sim.run();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

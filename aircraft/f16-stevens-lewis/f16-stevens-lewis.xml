@@ -19,12 +19,14 @@
   book's CZ (xcgr - xcg) and -CY (xcgr - xcg) cbar/b terms exactly.
 
   Engine (book ENGINE/TGEAR/PDOT/THRUST): propulsion/engine/power-cmd-pct = TGEAR(throttle);
-  the power state propulsion/engine/power-pct (percent) with its rate
-  propulsion/engine/power-rate-pct_sec (the book's PDOT); thrust from the idle/military/maximum
-  tables along the body x axis through the CG; engine angular momentum HX = 160 slug ft^2/s adds
-  the gyroscopic moments -HX r (pitch) and +HX q (yaw). Until an FCS integrator integrates the
-  power state in time runs, trim holds power-rate at zero with power-pct free (see
-  f16-stevens-lewis/trim-*.xml) and linearization carries it as a state.
+  the power lag state propulsion/engine/power-state-pct (percent) with its rate
+  propulsion/engine/power-rate-pct_sec (the book's PDOT); the power the thrust tables see,
+  propulsion/engine/power-pct, is the commanded power while propulsion/engine/steady = 1 (the
+  default: the engine in steady state, which is what trims need and all libfdm can do until an
+  FCS integrator integrates the lag in time runs) and the lag state when it is 0 (Table 3.5-2,
+  linearization with the lag as a property state). Thrust from the idle/military/maximum tables
+  along the body x axis through the CG; engine angular momentum HX = 160 slug ft^2/s adds the
+  gyroscopic moments -HX r (pitch) and +HX q (yaw).
 
   No landing gear, so a trim at zero altitude is in free air.
 -->
@@ -91,7 +93,8 @@
   <flight_control name="f16-stevens-lewis">
     <property value="0.0">fcs/throttle-cmd-norm</property>
     <property value="0.35">aero/xcg-norm</property>
-    <property value="0.0">propulsion/engine/power-pct</property>
+    <property value="1.0">propulsion/engine/steady</property>
+    <property value="0.0">propulsion/engine/power-state-pct</property>
     <channel name="surfaces">
       <fcs_function name="fcs/elevator-pos-deg">
         <function> <product> <property>fcs/elevator-cmd-norm</property> <value> 25.0 </value> </product> </function>
@@ -143,27 +146,36 @@
           </ifthen>
         </function>
       </fcs_function>
+      <fcs_function name="propulsion/engine/power-pct">
+        <function>
+          <ifthen>
+            <ge> <property>propulsion/engine/steady</property> <value> 0.5 </value> </ge>
+            <property>propulsion/engine/power-cmd-pct</property>
+            <property>propulsion/engine/power-state-pct</property>
+          </ifthen>
+        </function>
+      </fcs_function>
       <!-- PDOT: P2 is the power the engine heads for and T its rate, RTAU(P2 - P3) below 50 %
            or 5 /s above (the book's afterburner logic). -->
       <fcs_function name="propulsion/engine/power-target-pct">
         <function>
           <ifthen>
             <ge> <property>propulsion/engine/power-cmd-pct</property> <value> 50.0 </value> </ge>
-            <ifthen> <ge> <property>propulsion/engine/power-pct</property> <value> 50.0 </value> </ge>
+            <ifthen> <ge> <property>propulsion/engine/power-state-pct</property> <value> 50.0 </value> </ge>
               <property>propulsion/engine/power-cmd-pct</property> <value> 60.0 </value> </ifthen>
-            <ifthen> <ge> <property>propulsion/engine/power-pct</property> <value> 50.0 </value> </ge>
+            <ifthen> <ge> <property>propulsion/engine/power-state-pct</property> <value> 50.0 </value> </ge>
               <value> 40.0 </value> <property>propulsion/engine/power-cmd-pct</property> </ifthen>
           </ifthen>
         </function>
       </fcs_function>
       <fcs_function name="propulsion/engine/power-error-pct">
-        <function> <difference> <property>propulsion/engine/power-target-pct</property> <property>propulsion/engine/power-pct</property> </difference> </function>
+        <function> <difference> <property>propulsion/engine/power-target-pct</property> <property>propulsion/engine/power-state-pct</property> </difference> </function>
       </fcs_function>
       <fcs_function name="propulsion/engine/power-rate-pct_sec">
         <function>
           <product>
             <ifthen>
-              <ge> <property>propulsion/engine/power-pct</property> <value> 50.0 </value> </ge>
+              <ge> <property>propulsion/engine/power-state-pct</property> <value> 50.0 </value> </ge>
               <value> 5.0 </value>
               <table>
                 <description> RTAU </description>

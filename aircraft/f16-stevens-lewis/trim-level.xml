@@ -13,8 +13,6 @@
   <variable name="alpha" lower="-0.17" upper="0.78" initial="0.05"/>
   <variable name="beta" lower="-0.5" upper="0.5" initial="0.0"/>
   <variable name="theta" lower="-1.5" upper="1.5" initial="0.05"/>
-  <!-- the engine's power lag: power free, its rate (book PDOT) held at zero -->
-  <state value="propulsion/engine/power-pct" rate="propulsion/engine/power-rate-pct_sec" lower="0" upper="110"/>
   <target name="udot" tolerance="1e-6"/> <target name="vdot" tolerance="1e-6"/>
   <target name="wdot" tolerance="1e-6"/> <target name="pdot" tolerance="1e-7"/>
   <target name="qdot" tolerance="1e-7"/> <target name="rdot" tolerance="1e-7"/>

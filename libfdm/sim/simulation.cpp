@@ -173,6 +173,10 @@ void Simulation::write_property(PropId id, double value) {
   state_.v[static_cast<std::size_t>(id)] = value;
   if (id == m.s.sim_reset) {
     reset(static_cast<int>(value));
+  } else if (id == m.s.sim_do_simple_trim && on_trim) {
+    request_trim(static_cast<int>(value));
+  } else if (id == m.s.sim_do_linearization && on_linearize) {
+    on_linearize(*this, static_cast<int>(value));
   } else if (int ip = ic_slot_[static_cast<std::size_t>(id)]; ip >= 0) {
     ic_set(ic_, ic_env_, static_cast<IcProperty>(ip), value);
   }
@@ -215,6 +219,7 @@ bool Simulation::step() {
     hooks.write = [this](PropId id, double value) { write_property(id, value); };
     hooks.print = console;
     keep_going = !run_script(*script_, script_state_, s.t, s.dt, s.v.data(), s.rng, hooks);
+    if (trim_failed_) return false;
   } else if (s.t > end_time_ + 0.99 * s.dt) {
     keep_going = false;
   }
@@ -230,8 +235,21 @@ bool Simulation::step() {
   return keep_going;
 }
 
+void Simulation::request_trim(int mode) {
+  const std::string reason = on_trim(*this, mode, ic_.target_nlf);
+  if (reason.empty()) return;
+  trim_failed_ = true;
+  status_ = RunStatus::kTerminated;
+  message_ = "trim failed: " + reason;
+}
+
 RunStatus Simulation::run() {
   run_ic();
+  if (ic_.trim != TrimRequest::kNone && on_trim) {
+    constexpr int kJsbsimMode[] = {-1, 0, 1, 2, 3, 4, 5};  // TrimRequest order
+    request_trim(kJsbsimMode[static_cast<int>(ic_.trim)]);
+    if (trim_failed_) return status_;
+  }
   if (!check_finite()) return status_;
   while (step()) {
   }

@@ -51,6 +51,15 @@ class Simulation {
   const std::string& status_message() const { return message_; }
   const std::vector<std::string>& remarks() const { return remarks_; }
   std::function<void(const std::string&)> console;  // notify text and remarks
+  // JSBSim's trim and linearization requests: a script writing simulation/do_simple_trim
+  // (value = JSBSim's trim mode: 0 longitudinal, 1 full, 2 ground, 3 pullup, 4 custom, 5 turn)
+  // or simulation/do_linearization, and an initialization file's <trim> (after run_ic in run()).
+  // Set by the caller (libfdm knows nothing of trim/ or linearize/); unset, the writes are
+  // only stored. A trim hook replaces state() and must leave it evaluated; it returns an empty
+  // string on success, else the reason, and the run then stops (JSBSim aborts on a failed trim).
+  std::function<std::string(Simulation&, int mode, double target_nlf)> on_trim;
+  std::function<void(Simulation&, int mode)> on_linearize;
+  const InitialConditions& initial_conditions() const { return ic_; }
 
  private:
   void write_property(PropId id, double value);
@@ -69,6 +78,8 @@ class Simulation {
   State state_;
   double end_time_ = 0.0;
   bool ended_ = false;
+  bool trim_failed_ = false;
+  void request_trim(int mode);
   RunStatus status_ = RunStatus::kFinished;
   std::string message_;
   std::vector<std::string> remarks_;

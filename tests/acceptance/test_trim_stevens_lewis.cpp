@@ -56,8 +56,8 @@ trim::TrimSpec f16_spec(const Case& c) {
                  {"alpha", -0.17, 0.78, 0.05},
                  {"beta", -0.5, 0.5, 0.0},
                  {"theta", -1.5, 1.5, 0.05}};
-  // The power lag: its value free, its rate held at zero (book PDOT).
-  s.states = {{"propulsion/engine/power-pct", "propulsion/engine/power-rate-pct_sec", 0.0, 110.0}};
+  // The engine in steady state (propulsion/engine/steady = 1, the model's default): power =
+  // TGEAR(throttle), the book's trim condition PDOT = 0.
   s.targets = {{"udot", 0.0, 1e-6},
                {"vdot", 0.0, 1e-6},
                {"wdot", 0.0, 1e-6},

@@ -44,9 +44,16 @@ long index_of(const std::vector<std::string>& v, const std::string& n) {
 TEST(LinearizeF16, KinematicRowsAndRichardson) {
   Trimmed t = trimmed_f16();
   ASSERT_TRUE(t.r.converged) << t.r.reason;
+  // The power lag as a state: the engine off its steady-state shortcut, at the trimmed power.
+  const Model& m = t.sim.model();
+  State point = t.r.state;
+  point.v[*m.props.find("propulsion/engine/steady")] = 0.0;
+  point.v[*m.props.find("propulsion/engine/power-state-pct")] =
+      point.v[*m.props.find("propulsion/engine/power-cmd-pct")];
   lin::Selection sel;
-  sel.property_states = {{"propulsion/engine/power-pct", "propulsion/engine/power-rate-pct_sec"}};
-  const lin::StateSpace ss = lin::linearize(t.sim.model(), t.r.state, sel);
+  sel.property_states = {
+      {"propulsion/engine/power-state-pct", "propulsion/engine/power-rate-pct_sec"}};
+  const lin::StateSpace ss = lin::linearize(m, point, sel);
   ASSERT_EQ(ss.A.rows(), 13);
   const long th = index_of(ss.states, "Theta"), q = index_of(ss.states, "Q"),
              alt = index_of(ss.states, "Alt");
@@ -59,7 +66,7 @@ TEST(LinearizeF16, KinematicRowsAndRichardson) {
   // Power lag: dP/dt = RTAU(dP) (cmd - P) below 50 %; RTAU = 1 for small errors.
   EXPECT_NEAR(ss.A(12, 12), -1.0, 1e-6);
   sel.richardson = true;
-  const lin::StateSpace sr = lin::linearize(t.sim.model(), t.r.state, sel);
+  const lin::StateSpace sr = lin::linearize(m, point, sel);
   for (long r = 0; r < 4; ++r)
     for (long c = 0; c < 4; ++c)
       EXPECT_NEAR(sr.A(r, c), ss.A(r, c), 1e-5 * (1.0 + std::abs(ss.A(r, c)))) << r << "," << c;

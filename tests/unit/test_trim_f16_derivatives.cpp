@@ -41,7 +41,8 @@ TEST(F16StevensLewis, Table352StateDerivative) {
   s.v[f.id("fcs/elevator-cmd-norm")] = 20.0 / 25.0;
   s.v[f.id("fcs/aileron-cmd-norm")] = -15.0 / 21.5;
   s.v[f.id("fcs/rudder-cmd-norm")] = -20.0 / 30.0;
-  s.v[f.id("propulsion/engine/power-pct")] = 90.0;
+  s.v[f.id("propulsion/engine/steady")] = 0.0;  // the power lag state as given
+  s.v[f.id("propulsion/engine/power-state-pct")] = 90.0;
   trim::OperatingPoint op;
   op.vt_fps = 500.0;
   op.alpha = 0.5;
@@ -66,6 +67,8 @@ TEST(F16StevensLewis, Table352StateDerivative) {
   EXPECT_NEAR(v[m.s.udot], 100.8536, 1e-2);
   EXPECT_NEAR(v[m.s.vdot], -218.3080, 1e-2);
   EXPECT_NEAR(v[m.s.wdot], -437.0399, 1e-2);
+  // The book's 13th derivative, power: PDOT = -58.68999 (Table 3.5-2).
+  EXPECT_NEAR(v[f.id("propulsion/engine/power-rate-pct_sec")], -58.68999, 1e-2);
 }
 
 }  // namespace
