@@ -17,6 +17,8 @@ void print_usage() {
                "  catalog    list the properties of an aircraft\n"
                "  trim       trim an aircraft to a steady condition (NLopt)\n"
                "  linearize  linear model (A, B, C, D) and modes at a trimmed point\n"
+               "  check-model  run the checkData self-checks of a DAVE-ML model\n"
+               "  report     write the HTML report of a campaign archive\n"
                "  --version  print version and the commit it was built from\n";
 }
 
@@ -40,6 +42,8 @@ int main(int argc, char** argv) {
   if (cmd == "catalog") return sortie::cli::catalog_command(rest);
   if (cmd == "trim") return sortie::cli::trim_command(rest);
   if (cmd == "linearize") return sortie::cli::linearize_command(rest);
+  if (cmd == "check-model") return sortie::cli::check_model_command(rest);
+  if (cmd == "report") return sortie::cli::report_command(rest);
   // JSBSim users type `sortie --script=...`: treat leading options as `run`.
   if (cmd.rfind("--", 0) == 0) return sortie::cli::run_command(args);
   std::cerr << "sortie: unknown command '" << cmd << "' (see sortie --help)\n";

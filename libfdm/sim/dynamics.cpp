@@ -5,8 +5,14 @@
 
 #include "libfdm/model/geodesy.h"
 #include "libfdm/model/gravity.h"
+#include "libfdm/sim/derived.h"
 #include "libfdm/sim/environment_stage.h"
 #include "libfdm/sim/frames.h"
+#include "libfdm/sim/propulsion_parts.h"
+#include "libfdm/sim/propulsion_run.h"
+#include "libfdm/sim/ground_friction.h"
+#include "libfdm/sim/stages.h"
+#include "libfdm/sim/winds.h"
 
 namespace sortie {
 
@@ -14,33 +20,10 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kSlugToLb = 32.174049;  // JSBSim's slugtolb
-constexpr double kInchToFt = 1.0 / 12.0;
 constexpr double kFpsToKts = 1.0 / 1.68781;
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-
-// Frames that several stages share, computed once per evaluation.
-struct Frames {
-  Matrix3d Ti2b, Tb2i, Tec2i, Ti2ec, Tl2ec, Tec2l, Tl2b, Tb2l, Tec2b, Tb2ec, Tw2b, Tb2w;
-  Vector3d r_ecef, uvw, pqr, omega;
-};
-
-void set3(std::vector<double>& v, PropId a, PropId b, PropId c, const Vector3d& x) {
-  v[a] = x[0];
-  v[b] = x[1];
-  v[c] = x[2];
-}
-
-Vector3d get3(const std::vector<double>& v, PropId a, PropId b, PropId c) {
-  return {v[a], v[b], v[c]};
-}
-
-// Structural [in] (x aft, y right, z up) to body [ft] relative to the CG.
-Vector3d structural_to_body(const Vector3d& r_in, const Vector3d& cg_in) {
-  return {-(r_in[0] - cg_in[0]) * kInchToFt, (r_in[1] - cg_in[1]) * kInchToFt,
-          -(r_in[2] - cg_in[2]) * kInchToFt};
-}
 
 Frames compute_frames(const Model& m, const State& s) {
   Frames f;
@@ -134,7 +117,7 @@ void auxiliary(const Model& m, const Frames& f, State& s, Frames& out) {
   }
   const Vector3d wind = get3(v, k.total_wind_north, k.total_wind_east, k.total_wind_down);
   const Vector3d aero_uvw = f.uvw - f.Tl2b * wind;
-  set3(v, k.p_aero, k.q_aero, k.r_aero, f.pqr);
+  set3(v, k.p_aero, k.q_aero, k.r_aero, f.pqr - get3(v, k.p_turb, k.q_turb, k.r_turb));
   set3(v, k.u_aero, k.v_aero, k.w_aero, aero_uvw);
   // Accelerations of the previous evaluation, as JSBSim's auxiliary sees them.
   const Vector3d uvw_dot = get3(v, k.udot, k.vdot, k.wdot);
@@ -203,6 +186,17 @@ void mass_properties(const Model& m, State& s, Matrix3d& J) {
     weight += v[pm.weight];
     moment += v[pm.weight] * get3(v, pm.x, pm.y, pm.z);
   }
+  // Tanks (FGPropulsion): their inertia about the CG of the previous evaluation, as JSBSim.
+  double tank_weight = 0.0;
+  Vector3d tank_moment = Vector3d::Zero();
+  Matrix3d J_tanks = Matrix3d::Zero();
+  if (!m.propulsion.tanks.empty()) {
+    ensure_propulsion_state(m, s);
+    propulsion_tank_mass(m, s, get3(v, k.cg_x, k.cg_y, k.cg_z), tank_weight, tank_moment,
+                         J_tanks);
+  }
+  weight += tank_weight;
+  moment += tank_moment;
   const Vector3d cg = moment / weight;
   auto parallel_axis = [&](double mass_slug, const Vector3d& r_in) {
     const Vector3d d = structural_to_body(r_in, cg);
@@ -216,6 +210,7 @@ void mass_properties(const Model& m, State& s, Matrix3d& J) {
   J = mb.J_empty + parallel_axis(mb.empty_weight_lbs / kSlugToLb, mb.cg_empty_in);
   for (const auto& pm : mb.point_masses)
     J += pm.inertia + parallel_axis(v[pm.weight] / kSlugToLb, get3(v, pm.x, pm.y, pm.z));
+  J += J_tanks;
   v[k.weight] = weight;
   v[k.mass] = weight / kSlugToLb;
   v[k.empty_weight] = mb.empty_weight_lbs;
@@ -239,19 +234,6 @@ void run_functions(const std::vector<Function>& fs, State& s) {
     if (fn.output != kNoProp) s.v[fn.output] = fn.expr.eval(s.v.data(), s.rng);
 }
 
-void flight_control(const Model& m, State& s) {
-  for (const auto& c : m.fcs) {
-    double x = c.expr.eval(s.v.data(), s.rng);
-    if (c.clip) {
-      const double lo = c.clip_min.eval(s.v.data(), s.rng);
-      const double hi = c.clip_max.eval(s.v.data(), s.rng);
-      x = x < lo ? lo : (x > hi ? hi : x);
-    }
-    s.v[c.out] = x;
-    for (PropId o : c.outputs) s.v[o] = x;
-  }
-}
-
 double sum_functions(const std::vector<Function>& fs, State& s) {
   double total = 0.0;
   for (const auto& fn : fs) {
@@ -262,60 +244,80 @@ double sum_functions(const std::vector<Function>& fs, State& s) {
   return total;
 }
 
+Matrix3d stability_to_body(double alpha) {
+  const double ca = std::cos(alpha), sa = std::sin(alpha);
+  Matrix3d Ts2b;
+  Ts2b << ca, 0.0, -sa, 0.0, 1.0, 0.0, sa, 0.0, ca;
+  return Ts2b;
+}
+
+// Native force axes -> body frame (JSBSim's drag and lift are positive aft and up).
+Vector3d native_to_body(AeroAxes axes, const Vector3d& n, const Frames& f, const Matrix3d& Ts2b) {
+  switch (axes) {
+    case AeroAxes::kBodyXYZ: return n;
+    case AeroAxes::kWind: return f.Tw2b * Vector3d(-n[0], n[1], -n[2]);
+    case AeroAxes::kBodyAxialNormal: return {-n[0], n[1], -n[2]};
+    case AeroAxes::kStability: return Ts2b * Vector3d(-n[0], n[1], -n[2]);
+  }
+  return n;
+}
+
+// JSBSim's stall warning and hysteresis flags (the hysteresis flag keeps its value in between).
+void stall_flags(const Model& m, std::vector<double>& v) {
+  const CoreSlots& k = m.s;
+  const double alpha = v[k.alpha], amax = v[k.alpha_max];
+  if (amax != 0.0) v[k.stall_warn] = alpha > 0.85 * amax ? 10.0 * (alpha / amax - 0.85) : 0.0;
+  const Aerodynamics& a = m.aero;
+  if (a.hyst_max_rad != 0.0 && a.hyst_min_rad != 0.0) {
+    if (alpha > a.hyst_max_rad) v[k.stall_hyst] = 1.0;
+    else if (alpha < a.hyst_min_rad) v[k.stall_hyst] = 0.0;
+  }
+}
+
 // JSBSim's FGAerodynamics: native axes -> body forces, moments about the CG.
 void aerodynamics(const Model& m, const Frames& f, State& s, Vector3d& F, Vector3d& M) {
   const CoreSlots& k = m.s;
   auto& v = s.v;
   const Aerodynamics& a = m.aero;
-  run_functions(a.functions, s);
-  Vector3d native;
-  for (int i = 0; i < 3; ++i) native[i] = sum_functions(a.force[i], s);
-  Vector3d Fw = Vector3d::Zero();
-  F.setZero();
-  switch (a.force_axes) {
-    case AeroAxes::kBodyXYZ:
-      F = native;
-      Fw = f.Tb2w * F;
-      break;
-    case AeroAxes::kWind:
-      Fw = {-native[0], native[1], -native[2]};
-      F = f.Tw2b * Fw;
-      break;
-    case AeroAxes::kBodyAxialNormal:
-      F = {-native[0], native[1], -native[2]};
-      Fw = f.Tb2w * F;
-      break;
-    case AeroAxes::kStability: {
-      const double ca = std::cos(v[k.alpha]), sa = std::sin(v[k.alpha]);
-      Matrix3d Ts2b;
-      Ts2b << ca, 0.0, -sa, 0.0, 1.0, 0.0, sa, 0.0, ca;
-      F = Ts2b * Vector3d(-native[0], native[1], -native[2]);
-      Fw = f.Tb2w * F;
-      break;
-    }
+  // cl-squared from the previous evaluation's lift, before the functions run (as JSBSim).
+  if (v[k.qbar] > 1.0) {
+    const double cl = v[k.fwz_aero] / (v[k.Sw] * v[k.qbar]);
+    v[k.cl_squared] = cl * cl;
   }
+  run_functions(a.functions, s);
+  v[k.alpha_wing] = v[k.alpha] + v[k.iw_rad];
+  stall_flags(m, v);
+  const Matrix3d Ts2b = stability_to_body(v[k.alpha]);
+  Vector3d native, native_cg;
+  for (int i = 0; i < 3; ++i) {
+    native[i] = sum_functions(a.force[i], s);
+    native_cg[i] = sum_functions(a.force_at_cg[i], s);
+  }
+  F = native_to_body(a.force_axes, native, f, Ts2b);
   Vector3d Mn;
   for (int i = 0; i < 3; ++i) Mn[i] = sum_functions(a.moment[i], s);
   Vector3d Mmrc = Mn;
-  if (a.moment_axes == MomentAxes::kStability) {
-    const double ca = std::cos(v[k.alpha]), sa = std::sin(v[k.alpha]);
-    Matrix3d Ts2b;
-    Ts2b << ca, 0.0, -sa, 0.0, 1.0, 0.0, sa, 0.0, ca;
-    Mmrc = Ts2b * Mn;
-  } else if (a.moment_axes == MomentAxes::kWind) {
-    Mmrc = f.Tw2b * Mn;
-  }
-  const Vector3d rp =
+  if (a.moment_axes == MomentAxes::kStability) Mmrc = Ts2b * Mn;
+  else if (a.moment_axes == MomentAxes::kWind) Mmrc = f.Tw2b * Mn;
+  Vector3d rp =
       structural_to_body(get3(v, k.rp_x, k.rp_y, k.rp_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
+  if (a.has_rp_shift) rp[0] += a.rp_shift.eval(v.data(), s.rng) * v[k.cbarw];  // aft shift [ft]
   M = Mmrc + rp.cross(F);
+  F += native_to_body(a.force_axes, native_cg, f, Ts2b);
+  Vector3d Fw = f.Tb2w * F;
+  Fw[0] = -Fw[0];
+  Fw[2] = -Fw[2];
   set3(v, k.l_mrc, k.m_mrc, k.n_mrc, Mmrc);
   set3(v, k.fbx_aero, k.fby_aero, k.fbz_aero, F);
   set3(v, k.fwx_aero, k.fwy_aero, k.fwz_aero, Fw);
   set3(v, k.l_aero, k.m_aero, k.n_aero, M);
-  const double ca = std::cos(v[k.alpha]), sa = std::sin(v[k.alpha]);
-  set3(v, k.fsx_aero, k.fsy_aero, k.fsz_aero,
-       Vector3d(ca * F[0] + sa * F[2], F[1], -sa * F[0] + ca * F[2]));
-  v[k.lod] = Fw[0] != 0.0 ? -Fw[2] / -Fw[0] : 0.0;
+  Vector3d Fs = Ts2b.transpose() * F;
+  Fs[0] = -Fs[0];
+  Fs[2] = -Fs[2];
+  set3(v, k.fsx_aero, k.fsy_aero, k.fsz_aero, Fs);
+  set3(v, k.roll_stab_aero, k.pitch_stab_aero, k.yaw_stab_aero, Ts2b.transpose() * M);
+  set3(v, k.roll_wind_aero, k.pitch_wind_aero, k.yaw_wind_aero, f.Tb2w * M);
+  if (std::abs(Fw[0]) > 0.0) v[k.lod] = std::abs(Fw[2] / Fw[0]);
 }
 
 void external_reactions(const Model& m, const Frames& f, State& s, Vector3d& F, Vector3d& M) {
@@ -332,10 +334,18 @@ void external_reactions(const Model& m, const Frames& f, State& s, Vector3d& F, 
     if (n > 0.0) dir /= n;
     Vector3d body = Vector3d::Zero();
     switch (e.frame) {
-      case ForceFrame::kBody: body = mag * dir; break;
-      case ForceFrame::kWind: body = f.Tw2b * (mag * dir); break;
-      case ForceFrame::kLocal: body = f.Tl2b * (mag * dir); break;
-      case ForceFrame::kInertial: body = f.Ti2b * (mag * dir); break;
+      case ForceFrame::kBody:
+        body = mag * dir;
+        break;
+      case ForceFrame::kWind:
+        body = f.Tw2b * (mag * dir);
+        break;
+      case ForceFrame::kLocal:
+        body = f.Tl2b * (mag * dir);
+        break;
+      case ForceFrame::kInertial:
+        body = f.Ti2b * (mag * dir);
+        break;
     }
     if (e.is_moment) {
       M += body;
@@ -348,9 +358,9 @@ void external_reactions(const Model& m, const Frames& f, State& s, Vector3d& F, 
   set3(v, k.l_ext, k.m_ext, k.n_ext, M);
 }
 
-// JSBSim's FGAccelerations (no ground friction resolution yet).
+// JSBSim's FGAccelerations, with the ground friction resolution.
 void accelerations(const Model& m, const Frames& f, const Matrix3d& J, const Vector3d& F,
-                   Vector3d Mo, const Vector3d& g_ecef, State& s) {
+                   Vector3d Mo, const Vector3d& g_ecef, Discrete mode, State& s) {
   const CoreSlots& k = m.s;
   auto& v = s.v;
   const double mass = v[k.mass];
@@ -362,14 +372,40 @@ void accelerations(const Model& m, const Frames& f, const Matrix3d& J, const Vec
     Mo += (3.0 * m.planet.gm_ft3_s2 * inv_r * inv_r * inv_r) * R.cross(J * R);
   }
   const Matrix3d Jinv = J.inverse();
+  // forces/hold-down: the vehicle is held fixed to the Earth (JSBSim's FGAccelerations).
+  const bool hold_down = v[k.hold_down] != 0.0;
   Vector3d pqri_dot = Jinv * (Mo - w.cross(J * w));
   Vector3d pqr_dot = pqri_dot + w.cross(f.Ti2b * f.omega);
-  const Vector3d body_accel = F / mass;
-  set3(v, k.body_ax, k.body_ay, k.body_az, body_accel);
+  if (hold_down) {
+    pqr_dot.setZero();
+    pqri_dot = w.cross(f.Ti2b * f.omega);
+  }
+  Vector3d body_accel = F / mass;
+  if (hold_down && mode != Discrete::kSteady) body_accel.setZero();
   Vector3d uvw_dot = body_accel - (f.pqr + 2.0 * (f.Ti2b * f.omega)).cross(f.uvw);
   uvw_dot -= f.Ti2b * f.omega.cross(f.omega.cross(s.x.r_eci));
   uvw_dot += f.Tec2b * g_ecef;
-  const Vector3d uvwi_dot = f.Tb2i * (body_accel + f.Tec2b * g_ecef);
+  Vector3d uvwi_dot = f.Tb2i * (body_accel + f.Tec2b * g_ecef);
+  if (hold_down) {
+    uvw_dot.setZero();
+    uvwi_dot = f.omega.cross(f.omega.cross(s.x.r_eci));
+  } else {
+    // Ground friction, resolved against the accelerations above (JSBSim's ResolveFrictionForces).
+    const FrictionInputs fi{v[k.mass], Jinv, f.uvw, f.pqr, uvw_dot, pqr_dot};
+    Vector3d Ff, Mf;
+    resolve_friction(fi, s.ground, Ff, Mf);
+    const Vector3d accel = Ff / v[k.mass], omegadot = Jinv * Mf;
+    body_accel += accel;
+    uvw_dot += accel;
+    uvwi_dot += f.Tb2i * accel;
+    pqr_dot += omegadot;
+    pqri_dot += omegadot;
+    set3(v, k.fbx_gear, k.fby_gear, k.fbz_gear, get3(v, k.fbx_gear, k.fby_gear, k.fbz_gear) + Ff);
+    set3(v, k.l_gear, k.m_gear, k.n_gear, get3(v, k.l_gear, k.m_gear, k.n_gear) + Mf);
+    set3(v, k.fbx_total, k.fby_total, k.fbz_total, F + Ff);
+    set3(v, k.l_total, k.m_total, k.n_total, Mo + Mf);
+  }
+  set3(v, k.body_ax, k.body_ay, k.body_az, body_accel);
   set3(v, k.pidot, k.qidot, k.ridot, pqri_dot);
   set3(v, k.pdot, k.qdot, k.rdot, pqr_dot);
   set3(v, k.udot, k.vdot, k.wdot, uvw_dot);
@@ -384,11 +420,12 @@ void accelerations(const Model& m, const Frames& f, const Matrix3d& J, const Vec
   v[k.Nx] = ncg[0];
   v[k.Ny] = ncg[1];
   v[k.Nz] = -ncg[2];
-  const Vector3d eye = structural_to_body(get3(v, k.ep_x, k.ep_y, k.ep_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
+  const Vector3d eye =
+      structural_to_body(get3(v, k.ep_x, k.ep_y, k.ep_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
   const Vector3d a_pilot = body_accel + pqri_dot.cross(eye) + w.cross(w.cross(eye));
   set3(v, k.a_pilot_x, k.a_pilot_y, k.a_pilot_z, a_pilot);
   set3(v, k.n_pilot_x, k.n_pilot_y, k.n_pilot_z, a_pilot / g0);
-  v[k.load_factor] = mass != 0.0 ? -v[k.fwz_aero] / (mass * kSlugToLb) : 0.0;
+  v[k.load_factor] = mass != 0.0 ? v[k.fwz_aero] / (mass * kSlugToLb) : 0.0;
 }
 
 }  // namespace
@@ -399,32 +436,38 @@ void publish_kinematics(const Model& m, State& s) {
   publish_attitude_and_velocity(m, f, s);
 }
 
-void evaluate(const Model& m, State& s) {
+void evaluate(const Model& m, State& s, Discrete mode) {
   const CoreSlots& k = m.s;
   auto& v = s.v;
   Frames f = compute_frames(m, s);
   publish_position(m, f, s);
   publish_attitude_and_velocity(m, f, s);
+  publish_orbital_elements(m, s);
+  publish_distance_from_start(m, f, s);
   const auto gmodel = static_cast<GravityModel>(static_cast<int>(v[k.sim_gravity_model]));
   const Vector3d g_ecef = gravitation_ecef(f.r_ecef, m.planet, gmodel);
   v[k.gravity] = g_ecef.norm();
   run_atmosphere(m, s);
-  run_winds(m, s);
+  run_winds(m, f, s, mode);
   run_functions(m.system_functions, s);
-  flight_control(m, s);
+  run_systems(m, s, mode);
   Matrix3d J;
   mass_properties(m, s, J);
   auxiliary(m, f, s, f);
+  Vector3d Fp = Vector3d::Zero(), Mp = Vector3d::Zero();
   Vector3d Fa = Vector3d::Zero(), Ma = Vector3d::Zero();
+  Vector3d Fg = Vector3d::Zero(), Mg = Vector3d::Zero();
   Vector3d Fe = Vector3d::Zero(), Me = Vector3d::Zero();
+  run_propulsion(m, f, s, mode, Fp, Mp);
   aerodynamics(m, f, s, Fa, Ma);
+  run_ground(m, f, s, mode, Fg, Mg);
   external_reactions(m, f, s, Fe, Me);
-  const Vector3d F = Fa + Fe;
-  const Vector3d M = Ma + Me;
+  const Vector3d F = Fp + Fa + Fg + Fe;
+  const Vector3d M = Mp + Ma + Mg + Me;
   set3(v, k.fbx_total, k.fby_total, k.fbz_total, F);
   set3(v, k.l_total, k.m_total, k.n_total, M);
   set3(v, k.fbx_weight, k.fby_weight, k.fbz_weight, v[k.mass] * (f.Tec2b * g_ecef));
-  accelerations(m, f, J, F, M, g_ecef, s);
+  accelerations(m, f, J, F, M, g_ecef, mode, s);
 }
 
 }  // namespace sortie

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "libfdm/sim/cvode.h"
 #include "libfdm/sim/dynamics.h"
 
 namespace sortie {
@@ -11,10 +12,17 @@ namespace {
 template <class Vec>
 bool step_multistep(Vec& x, const std::array<Vec, 5>& d, double dt, Integrator type) {
   switch (type) {
-    case Integrator::kNone: return true;
-    case Integrator::kRectEuler: x += dt * d[0]; return true;
-    case Integrator::kTrapezoidal: x += 0.5 * dt * (d[0] + d[1]); return true;
-    case Integrator::kAB2: x += dt * (1.5 * d[0] - 0.5 * d[1]); return true;
+    case Integrator::kNone:
+      return true;
+    case Integrator::kRectEuler:
+      x += dt * d[0];
+      return true;
+    case Integrator::kTrapezoidal:
+      x += 0.5 * dt * (d[0] + d[1]);
+      return true;
+    case Integrator::kAB2:
+      x += dt * (1.5 * d[0] - 0.5 * d[1]);
+      return true;
     case Integrator::kAB3:
       x += (1 / 12.0) * dt * (23.0 * d[0] - 16.0 * d[1] + 5.0 * d[2]);
       return true;
@@ -25,7 +33,8 @@ bool step_multistep(Vec& x, const std::array<Vec, 5>& d, double dt, Integrator t
       x += dt * ((1901. / 720.) * d[0] - (1387. / 360.) * d[1] + (109. / 30.) * d[2] -
                  (637. / 360.) * d[3] + (251. / 720.) * d[4]);
       return true;
-    default: return false;
+    default:
+      return false;
   }
 }
 
@@ -94,13 +103,13 @@ void integrate_rk4(const Model& m, State& s) {
   };
   const EomDerivative k1 = s.xdot;
   s.x = add(k1, 0.5 * dt);
-  evaluate(m, s);
+  evaluate(m, s, Discrete::kHold);
   const EomDerivative k2 = s.xdot;
   s.x = add(k2, 0.5 * dt);
-  evaluate(m, s);
+  evaluate(m, s, Discrete::kHold);
   const EomDerivative k3 = s.xdot;
   s.x = add(k3, dt);
-  evaluate(m, s);
+  evaluate(m, s, Discrete::kHold);
   const EomDerivative k4 = s.xdot;
   EomDerivative sum;
   sum.q_dot = (k1.q_dot + 2.0 * k2.q_dot + 2.0 * k3.q_dot + k4.q_dot) / 6.0;
@@ -116,9 +125,14 @@ void integrate_rk4(const Model& m, State& s) {
 
 void initialize_history(State& s) { s.history.past.fill(s.xdot); }
 
-bool integrate(const Model& m, State& s) {
+bool integrate(const Model& m, State& s, std::string& error) {
   const double dt = s.integration_suspended ? 0.0 : s.dt;
   if (dt == 0.0) return true;
+  if (integrator_of(s, m.s.integ_rate_rot) == Integrator::kCvode) {
+    if (!integrate_cvode(m, s, error)) return false;
+    push_history(s);
+    return true;
+  }
   if (integrator_of(s, m.s.integ_rate_rot) == Integrator::kRK4) {
     integrate_rk4(m, s);
     push_history(s);
@@ -133,6 +147,7 @@ bool integrate(const Model& m, State& s) {
   ok = ok && step_multistep(s.x.v_eci, gather(s, &EomDerivative::v_dot), dt,
                             integrator_of(s, m.s.integ_rate_trans));
   s.x.epa += m.planet.rotation_rad_s * dt;
+  if (!ok) error = "unknown integrator selected in simulation/integrator/*";
   return ok;
 }
 

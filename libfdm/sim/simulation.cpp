@@ -1,13 +1,18 @@
 #include "libfdm/sim/simulation.h"
 
+#include "libfdm/sim/propulsion_run.h"
+
 #include <cmath>
 
 #include "libfdm/model/airspeed.h"
 #include "libfdm/model/geodesy.h"
 #include "libfdm/sim/dynamics.h"
+#include "libfdm/sim/fcs_run.h"
 #include "libfdm/sim/frames.h"
+#include "libfdm/sim/ground_run.h"
 #include "libfdm/sim/load.h"
 #include "libfdm/sim/propagate.h"
+#include "libfdm/sim/winds.h"
 
 namespace sortie {
 
@@ -15,10 +20,14 @@ namespace fs = std::filesystem;
 
 const char* to_string(RunStatus s) {
   switch (s) {
-    case RunStatus::kFinished: return "finished";
-    case RunStatus::kTerminated: return "terminated";
-    case RunStatus::kNonFinite: return "non-finite state";
-    case RunStatus::kUnsupported: return "unsupported situation";
+    case RunStatus::kFinished:
+      return "finished";
+    case RunStatus::kTerminated:
+      return "terminated";
+    case RunStatus::kNonFinite:
+      return "non-finite state";
+    case RunStatus::kUnsupported:
+      return "unsupported situation";
   }
   return "?";
 }
@@ -55,6 +64,9 @@ void apply_initial_conditions(const Model& m, const InitialConditions& ic, State
   s.v[m.s.wind_east] = wind[1];
   s.v[m.s.wind_down] = wind[2];
   s.v[m.s.terrain_elev] = ic.terrain_elevation_ft;
+  Geodetic start = ecef_to_geodetic(ic.r_ecef_ft, m.planet);
+  start.h_ft = 0.0;
+  s.start = {start.lon_rad, start.lat_rad, geodetic_to_ecef(start, m.planet)};
 }
 
 Element read_root(const fs::path& file, const char* expected) {
@@ -102,7 +114,8 @@ Simulation Simulation::load(const RunOptions& o) {
   }
   for (int p = 0; p <= static_cast<int>(IcProperty::kTargetNlf); ++p) {
     const auto ip = static_cast<IcProperty>(p);
-    m.props.define(std::string(ic_property_name(ip)), ic_property_writable(ip) ? kReadWrite : kRead);
+    m.props.define(std::string(ic_property_name(ip)),
+                   ic_property_writable(ip) ? kReadWrite : kRead);
   }
   m.props.finalize();
   sim.ic_slot_.assign(m.props.size(), -1);
@@ -116,25 +129,29 @@ Simulation Simulation::load(const RunOptions& o) {
   m.props.set_initial(m.s.integ_pos_trans, 4.0);
   m.props.set_initial(m.s.out_enabled, 1.0);
   m.props.set_initial(m.s.P_sl_psf, atmo::kStdSlPressurePsf);
+  m.props.set_initial(m.s.cvode_rtol, 1e-10);
+  m.props.set_initial(m.s.cvode_atol, 1e-8);
   State& s = sim.state_;
   s.v = m.props.initial_values();
   s.dt = o.dt ? *o.dt : (sim.script_ && sim.script_->dt > 0.0 ? sim.script_->dt : 1.0 / 120.0);
   s.v[m.s.sim_dt] = s.dt;
+  init_systems(m, s);
   sim.ic_env_ = make_ic_environment(m.planet);
   sim.ic_ = InitialConditions::at_rest(m.planet);
   if (!init.empty()) {
     sim.xml_->push_back(read_root(src.folder / (init + ".xml"), "initialize"));
     sim.ic_ = parse_initial_conditions(sim.xml_->back(), sim.ic_env_);
   }
-  for (const auto& [name, value] : o.properties) {
-    auto id = m.props.find(name);
-    if (!id) throw LoadError({}, "--property: unknown property \"" + name + "\"");
-    s.v[*id] = value;
-  }
   if (sim.script_) {
     sim.script_state_ = initial_script_state(*sim.script_);
     apply_local_properties(*sim.script_, s.v.data(), {});
     s.t = sim.script_->start_time;
+  }
+  // After the script's local properties, as JSBSim applies --property.
+  for (const auto& [name, value] : o.properties) {
+    auto id = m.props.find(name);
+    if (!id) throw LoadError({}, "--property: unknown property \"" + name + "\"");
+    s.v[*id] = value;
   }
   sim.end_time_ = o.end_time ? *o.end_time : (sim.script_ ? sim.script_->end_time : 0.0);
   const fs::path out_dir = o.output_dir.empty() ? o.root : o.output_dir;
@@ -152,13 +169,21 @@ void Simulation::run_ic() {
   for (auto& w : writers_) w.open();
   evaluate(m, state_);
   for (auto& w : writers_) w.frame(state_.t, state_.v.data(), state_.rng);
+  // JSBSim's RunIC starts the engines of the `running` initial condition after that frame.
+  for (std::size_t n = 0; n < m.propulsion.engines.size(); ++n)
+    if (ic_.engine_running(static_cast<unsigned>(n)))
+      propulsion_init_running(m, state_, static_cast<int>(n));
   initialize_history(state_);
   state_.integration_suspended = false;
 }
 
 void Simulation::reset(int mode) {
+  reset_ground(*model_, state_);  // JSBSim re-initializes its models before the script
   if (mode & 1)
     for (auto& w : writers_) w.start_new_file();
+  reset_winds(*model_, state_);
+  reset_systems(*model_, state_);
+  reset_propulsion(*model_, state_);
   if (script_) {
     ScriptHooks hooks;
     state_.t = reset_script(*script_, script_state_, state_.v.data(), hooks);
@@ -184,22 +209,12 @@ void Simulation::write_property(PropId id, double value) {
 
 bool Simulation::check_finite() {
   const EomState& x = state_.x;
-  const bool finite = x.r_eci.allFinite() && x.v_eci.allFinite() && x.q_i2b.allFinite() &&
-                      x.w_bi.allFinite();
+  const bool finite =
+      x.r_eci.allFinite() && x.v_eci.allFinite() && x.q_i2b.allFinite() && x.w_bi.allFinite();
   if (!finite) {
     status_ = RunStatus::kNonFinite;
     message_ = "state became non-finite at t = " + std::to_string(state_.t) + " s";
     return false;
-  }
-  const Model& m = *model_;
-  for (const auto& c : m.contacts) {
-    (void)c;
-    if (state_.v[m.s.h_agl] <= 0.0) {
-      status_ = RunStatus::kUnsupported;
-      message_ = "a ground contact reached the terrain at t = " + std::to_string(state_.t) +
-                 " s; gear and contact forces are not built yet";
-      return false;
-    }
   }
   return true;
 }
@@ -223,15 +238,16 @@ bool Simulation::step() {
   } else if (s.t > end_time_ + 0.99 * s.dt) {
     keep_going = false;
   }
-  if (!integrate(m, s)) {
-    status_ = RunStatus::kUnsupported;
-    message_ = "unknown integrator selected in simulation/integrator/*";
+  if (std::string error; !integrate(m, s, error)) {
+    status_ = error.rfind("CVODE", 0) == 0 ? RunStatus::kNonFinite : RunStatus::kUnsupported;
+    message_ = error + " at t = " + std::to_string(s.t) + " s";
     return false;
   }
   evaluate(m, s);
   for (auto& w : writers_) w.frame(s.t, s.v.data(), s.rng);
   if (!check_finite()) return false;
-  if (!keep_going) status_ = s.v[m.s.sim_terminate] != 0.0 ? RunStatus::kTerminated : RunStatus::kFinished;
+  if (!keep_going)
+    status_ = s.v[m.s.sim_terminate] != 0.0 ? RunStatus::kTerminated : RunStatus::kFinished;
   return keep_going;
 }
 

@@ -140,6 +140,29 @@ namespace sortie {
   X(total_wind_north, "atmosphere/total-wind-north-fps", kRead)                    \
   X(total_wind_east, "atmosphere/total-wind-east-fps", kRead)                      \
   X(total_wind_down, "atmosphere/total-wind-down-fps", kRead)                      \
+  X(gust_north, "atmosphere/gust-north-fps", kReadWrite)                           \
+  X(gust_east, "atmosphere/gust-east-fps", kReadWrite)                             \
+  X(gust_down, "atmosphere/gust-down-fps", kReadWrite)                             \
+  X(turb_north, "atmosphere/turb-north-fps", kReadWrite)                           \
+  X(turb_east, "atmosphere/turb-east-fps", kReadWrite)                             \
+  X(turb_down, "atmosphere/turb-down-fps", kReadWrite)                             \
+  X(turb_type, "atmosphere/turb-type", kReadWrite)                                 \
+  X(turb_rate, "atmosphere/turb-rate", kReadWrite)                                 \
+  X(turb_gain, "atmosphere/turb-gain", kReadWrite)                                 \
+  X(turb_rhythmicity, "atmosphere/turb-rhythmicity", kReadWrite)                   \
+  X(milspec_w20, "atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps", kReadWrite) \
+  X(milspec_severity, "atmosphere/turbulence/milspec/severity", kReadWrite)        \
+  X(atm_randomseed, "atmosphere/randomseed", kReadWrite)                           \
+  X(gust_startup, "atmosphere/cosine-gust/startup-duration-sec", kWrite)           \
+  X(gust_steady, "atmosphere/cosine-gust/steady-duration-sec", kWrite)             \
+  X(gust_end, "atmosphere/cosine-gust/end-duration-sec", kWrite)                   \
+  X(gust_magnitude, "atmosphere/cosine-gust/magnitude-ft_sec", kWrite)             \
+  X(gust_frame, "atmosphere/cosine-gust/frame", kWrite)                            \
+  X(gust_x, "atmosphere/cosine-gust/X-velocity-ft_sec", kWrite)                    \
+  X(gust_y, "atmosphere/cosine-gust/Y-velocity-ft_sec", kWrite)                    \
+  X(gust_z, "atmosphere/cosine-gust/Z-velocity-ft_sec", kWrite)                    \
+  X(gust_start, "atmosphere/cosine-gust/start", kWrite)                            \
+  X(updownburst_cells, "atmosphere/updownburst/number-of-cells", kWrite)           \
   /* aero */                                                                       \
   X(alpha, "aero/alpha-rad", kRead)                                                \
   X(beta, "aero/beta-rad", kRead)                                                  \
@@ -325,9 +348,50 @@ namespace sortie {
   X(gear_wow, "gear/wow", kRead)                                                   \
   X(gear_num_units, "gear/num-units", kRead)
 
+// Derived quantities JSBSim publishes beside the core state (aerodynamics extras, orbital
+// elements, distance from the start point).
+#define SORTIE_DERIVED_PROPERTIES(X)                                              \
+  X(alpha_max, "aero/alpha-max-rad", kReadWrite)                                  \
+  X(alpha_min, "aero/alpha-min-rad", kReadWrite)                                  \
+  X(alpha_wing, "aero/alpha-wing-rad", kRead)                                     \
+  X(cl_squared, "aero/cl-squared", kRead)                                         \
+  X(stall_hyst, "aero/stall-hyst-norm", kRead)                                    \
+  X(stall_warn, "systems/stall-warn-norm", kRead)                                 \
+  X(roll_stab_aero, "moments/roll-stab-aero-lbsft", kRead)                        \
+  X(pitch_stab_aero, "moments/pitch-stab-aero-lbsft", kRead)                      \
+  X(yaw_stab_aero, "moments/yaw-stab-aero-lbsft", kRead)                          \
+  X(roll_wind_aero, "moments/roll-wind-aero-lbsft", kRead)                        \
+  X(pitch_wind_aero, "moments/pitch-wind-aero-lbsft", kRead)                      \
+  X(yaw_wind_aero, "moments/yaw-wind-aero-lbsft", kRead)                          \
+  X(orb_h, "orbital/specific-angular-momentum-ft2_sec", kReadWrite)               \
+  X(orb_incl, "orbital/inclination-deg", kReadWrite)                              \
+  X(orb_raan, "orbital/right-ascension-deg", kReadWrite)                          \
+  X(orb_ecc, "orbital/eccentricity", kReadWrite)                                  \
+  X(orb_argp, "orbital/argument-of-perigee-deg", kReadWrite)                      \
+  X(orb_nu, "orbital/true-anomaly-deg", kReadWrite)                               \
+  X(orb_apo, "orbital/apoapsis-radius-ft", kReadWrite)                            \
+  X(orb_peri, "orbital/periapsis-radius-ft", kReadWrite)                          \
+  X(orb_period, "orbital/period-sec", kReadWrite)                                 \
+  X(dist_lat, "position/distance-from-start-lat-mt", kRead)                       \
+  X(dist_lon, "position/distance-from-start-lon-mt", kRead)                       \
+  X(dist_mag, "position/distance-from-start-mag-mt", kRead)                       \
+  X(from_start_n, "position/from-start-neu-n-ft", kRead)                          \
+  X(from_start_e, "position/from-start-neu-e-ft", kRead)                          \
+  X(from_start_u, "position/from-start-neu-u-ft", kRead)                          \
+  X(print_mass, "inertia/print-mass-properties", kWrite)                          \
+  X(tailhook_pos, "gear/tailhook-pos-norm", kReadWrite)                           \
+  X(ground_bumpiness, "ground/bumpiness", kReadWrite)                             \
+  X(ground_max_force, "ground/maximum-force-lbs", kReadWrite)                     \
+  X(ground_rolling_factor, "ground/rolling_friction-factor", kReadWrite)          \
+  X(ground_solid, "ground/solid", kReadWrite)                                     \
+  X(ground_static_factor, "ground/static-friction-factor", kReadWrite)          \
+  X(cvode_rtol, "simulation/integrator/cvode/rtol", kReadWrite)                   \
+  X(cvode_atol, "simulation/integrator/cvode/atol", kReadWrite)
+
 struct CoreSlots {
 #define SORTIE_DECLARE_SLOT(member, name, flags) PropId member = kNoProp;
   SORTIE_CORE_PROPERTIES(SORTIE_DECLARE_SLOT)
+  SORTIE_DERIVED_PROPERTIES(SORTIE_DECLARE_SLOT)
 #undef SORTIE_DECLARE_SLOT
 };
 

@@ -6,6 +6,11 @@
 
 #include "libfdm/model/atmosphere.h"
 #include "libfdm/model/random.h"
+#include "libfdm/sim/cvode.h"
+#include "libfdm/sim/ground_model.h"
+#include "libfdm/sim/propulsion_model.h"
+#include "libfdm/sim/systems_model.h"
+#include "libfdm/sim/winds_model.h"
 
 namespace sortie {
 
@@ -31,16 +36,30 @@ struct IntegratorHistory {
   std::array<EomDerivative, 5> past;
 };
 
+// Where the run started (JSBSim's IC latitude and longitude, on the reference ellipsoid).
+struct StartPoint {
+  double lon_rad = 0.0;
+  double lat_geod_rad = 0.0;
+  Eigen::Vector3d r_ecef_ft = Eigen::Vector3d::Zero();  // at zero height above the ellipsoid
+};
+
 struct State {
   std::vector<double> v;  // every property value, indexed by PropId
   EomState x;
-  EomDerivative xdot;     // derivative at the current x (computed by evaluate())
+  EomDerivative xdot;  // derivative at the current x (computed by evaluate())
   IntegratorHistory history;
-  double t = 0.0;         // [s]
-  double dt = 0.0;        // [s]
+  double t = 0.0;   // [s]
+  double dt = 0.0;  // [s]
   long frame = 0;
   bool integration_suspended = false;
   RngStream rng;
+  StartPoint start;
+  CvodeScratch cvode;  // solver memory for integrator 11 (not copied)
+  // The subsystems' own run state (filter and actuator states, engine spool, gear, turbulence).
+  SystemsState systems;
+  PropulsionState propulsion;
+  GroundState ground;
+  WindsState winds;
   // Derived caches that still belong to the run (rebuilt when their inputs change).
   AtmosphereConfig atmosphere = make_atmosphere_config();
   double kinematic_viscosity = 0.0;  // [ft^2/s], for aero/Re
