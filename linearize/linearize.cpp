@@ -100,8 +100,8 @@ void eval_point(const Model& m, const State& base, const Layout& L, const Eigen:
     s.v[L.prop[i]] = x[static_cast<long>(L.flight.size() - L.prop.size() + i)];
   for (std::size_t i = 0; i < L.inputs.size(); ++i) s.v[L.inputs[i]] = uu[static_cast<long>(i)];
   set_flight(m, f, s);
-  evaluate(m, s);
-  evaluate(m, s);  // alpha-dot and beta-dot read the accelerations of the previous pass
+  evaluate(m, s, Discrete::kHold);
+  evaluate(m, s, Discrete::kHold);  // alpha-dot and beta-dot read the previous pass
   const auto r = flight_rates(m, s);
   const std::size_t nf = L.flight.size() - L.prop.size();
   xd.resize(static_cast<long>(L.flight.size()));

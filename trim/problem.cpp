@@ -114,7 +114,7 @@ void Problem::set(const double* xs) {
 
 bool Problem::residuals(const double* xs, double* r) {
   set(xs);
-  evaluate(m_, work_);
+  evaluate(m_, work_, Discrete::kSteady);  // engines, filters, actuators settled
   ++evaluations_;
   bool finite = true;
   for (std::size_t i = 0; i < targets_.size(); ++i) {
