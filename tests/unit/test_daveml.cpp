@@ -114,6 +114,35 @@ TEST(Daveml, GriddedTableInterpolatesAndExtrapolatesPerAxis) {
   EXPECT_DOUBLE_EQ(c->eval("z", {{"x", 5.0}, {"y", 9.0}}), 205.0);  // y held at its end
 }
 
+TEST(Daveml, ThreeDimensionalTableIsTrilinear) {
+  // f = x + 10 y + 100 w + x y w on a 2 x 3 x 2 grid: multilinear interpolation is exact.
+  std::string data;
+  for (double x : {0.0, 1.0})
+    for (double y : {0.0, 1.0, 3.0})
+      for (double w : {-1.0, 1.0}) data += std::to_string(x + 10 * y + 100 * w + x * y * w) + " ";
+  auto c = compile(
+      "<breakpointDef bpID=\"X\"><bpVals>0 1</bpVals></breakpointDef>\n"
+      "<breakpointDef bpID=\"Y\"><bpVals>0 1 3</bpVals></breakpointDef>\n"
+      "<breakpointDef bpID=\"W\"><bpVals>-1 1</bpVals></breakpointDef>\n" +
+      var("x", "<isInput/>") + var("y", "<isInput/>") + var("w", "<isInput/>") + var("f") +
+      var("g") +
+      "<griddedTableDef gtID=\"T\"><breakpointRefs><bpRef bpID=\"X\"/><bpRef bpID=\"Y\"/>"
+      "<bpRef bpID=\"W\"/></breakpointRefs><dataTable>" +
+      data +
+      "</dataTable></griddedTableDef>\n"
+      "<function><independentVarRef varID=\"x\"/><independentVarRef varID=\"y\"/>"
+      "<independentVarRef varID=\"w\"/><dependentVarRef varID=\"f\"/>"
+      "<functionDefn><griddedTableRef gtID=\"T\"/></functionDefn></function>\n"
+      "<function><independentVarRef varID=\"x\" interpolate=\"discrete\"/>"
+      "<independentVarRef varID=\"y\" interpolate=\"ceiling\"/><independentVarRef varID=\"w\"/>"
+      "<dependentVarRef varID=\"g\"/><functionDefn><griddedTableRef gtID=\"T\"/></functionDefn>"
+      "</function>\n");
+  const double x = 0.3, y = 2.2, w = 0.4;
+  EXPECT_NEAR(c->eval("f", {{"x", x}, {"y", y}, {"w", w}}), x + 10 * y + 100 * w + x * y * w, 1e-9);
+  // discrete x -> 0 (nearest), ceiling y -> 3: f(0, 3, w) = 30 + 100 w
+  EXPECT_NEAR(c->eval("g", {{"x", x}, {"y", y}, {"w", w}}), 30 + 100 * w, 1e-9);
+}
+
 TEST(Daveml, UngriddedTableIsExactAtItsPoints) {
   auto c =
       compile(var("x", "<isInput/>") + var("y", "<isInput/>") + var("z") +
