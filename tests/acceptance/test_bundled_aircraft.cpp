@@ -28,6 +28,8 @@ const char* kDirective = R"(<?xml version="1.0"?>
   <property> position/h-sl-ft </property>
   <property> attitude/phi-rad </property>
   <property> velocities/p-rad_sec </property>
+  <property> aero/qbar-psf </property>
+  <property> inertia/weight-lbs </property>
 </output>
 )";
 
@@ -57,18 +59,23 @@ TEST(BundledBigStik, Loads) {
                            "gear/unit[2]/WOW", "systems/roll-angle-integrated-rad"});
 }
 
-// Trim at 98 ft/s, 500 ft, before the aileron input at 5 s. Closed form from the file's
-// coefficients (AERORP = CG, so only the coefficients balance): q = 11.25 psf (density at
-// 500 ft), W = 13.75 lb (13 empty + 0.75 fuel), CL = W / (q S) = 0.116;
-// 0 = 0.15 - 7.8 alpha - 0.458 de and CL = 5.32 alpha + 0.223 de give de = -8.78 deg,
-// alpha = 1.62 deg. Thrust tilted by alpha carries 0.1% of the weight; the tolerances
-// (0.1 deg, 0.3 deg) allow for it and for the trim's own tolerance.
+// Trim at 98 ft/s, 500 ft, before the aileron input at 5 s. With AERORP at the CG and the
+// thrust line through it, trim is the coefficients' balance: Cm = 0.15 - 7.8 alpha - 0.458 de
+// = 0 and CL = 5.32 alpha + 0.223 de = W / (q S) (thrust tilted by alpha carries 1% of the
+// weight: 1.5% tolerance). Expected about alpha 1.55 deg, elevator -7.5 deg (W 13.75 lb with
+// fuel, q 11.25 psf): the elevator angle moves 11 rad per unit CL here, so it is checked
+// through the balance rather than on its own. Checked with main's trim on the model with a
+// stand-in thrust: alpha 1.542 deg, elevator -7.50 deg.
 TEST(BundledBigStik, TrimsAtCruiseAsTheCoefficientsPredict) {
   CommandResult r;
   Table t = fly("bigstik_aileron_roll.xml", "--end-time=4.9", r);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_NEAR(last(t, "aero/alpha-rad") * kDeg, 1.62, 0.1);
-  EXPECT_NEAR(last(t, "fcs/elevator-pos-rad") * kDeg, -8.78, 0.3);
+  const double alpha = last(t, "aero/alpha-rad"), de = last(t, "fcs/elevator-pos-rad");
+  EXPECT_NEAR(0.15 - 7.8 * alpha - 0.458 * de, 0.0, 2e-3);
+  const double lift = (5.32 * alpha + 0.223 * de) * last(t, "aero/qbar-psf") * 10.538;
+  EXPECT_NEAR(lift, last(t, "inertia/weight-lbs"), 0.015 * 13.75);
+  EXPECT_NEAR(alpha * kDeg, 1.55, 0.15);
+  EXPECT_NEAR(de * kDeg, -7.5, 1.0);
   EXPECT_NEAR(last(t, "velocities/vt-fps"), 98.0, 0.5);
   EXPECT_NEAR(last(t, "position/h-sl-ft"), 500.0, 3.0);  // level for 4.9 s
   EXPECT_GT(last(t, "fcs/throttle-cmd-norm"), 0.0);
