@@ -49,8 +49,8 @@ def grid(text):
     return list(np.arange(a, b + 1e-9 * step, step))
 
 
-def linearize(sortie, vt_kts, cg, altitude):
-    cmd = [sortie, "linearize", f"--root={REPO}", "--aircraft=p2006t", "--initfile=cruise_init",
+def linearize(sortie, vt_kts, cg, altitude, root=REPO):
+    cmd = [sortie, "linearize", f"--root={root}", "--aircraft=p2006t", "--initfile=cruise_init",
            f"--vt={vt_kts * KTS_TO_FPS:.6f}", f"--altitude={altitude}",
            "--property=gear/gear-cmd-norm=0", "--property=gear/gear-pos-norm=0",
            f"--property=inertia/pointmass-location-X-inches[2]={pax_x_in(cg):.4f}", "--json"]
@@ -85,7 +85,8 @@ def metrics_of(result):
         out[key + " wn"] = m["natural_frequency"] if m else np.nan
         out[key + " zeta"] = m["damping"] if m else np.nan
     m = mode_of(result, "spiral")
-    out["spiral time to half"] = m.get("time_to_half", np.nan) if m else np.nan
+    # time to half amplitude; negative: time to double (an unstable spiral)
+    out["spiral time to half"] = (m.get("time_to_half", -m.get("time_to_double", np.nan)) if m else np.nan)
     return out
 
 
@@ -134,6 +135,7 @@ def main(argv):
     p.add_argument("--speeds", default="70:150:10", help="KTAS start:stop:step")
     p.add_argument("--cgs", default="16.5,20,24,27.5,31", help="CG stations, % MAC")
     p.add_argument("--altitude", type=float, default=5000.0, help="ft")
+    p.add_argument("--root", default=REPO, help="JSBSim root holding aircraft/p2006t (default: this checkout)")
     args = p.parse_args(argv)
     points = [(v, float(c)) for v in grid(args.speeds) for c in args.cgs.split(",")]
     os.makedirs(os.path.dirname(os.path.abspath(args.output)), exist_ok=True)
@@ -142,7 +144,7 @@ def main(argv):
     with h5py.File(args.output, "w") as f:
         write_header(f, args, points)
         for k, (vt, cg) in enumerate(points):
-            result, msg, _ = linearize(args.sortie, vt, cg, args.altitude)
+            result, msg, _ = linearize(args.sortie, vt, cg, args.altitude, args.root)
             status.append(1 if result else 4)
             messages.append(msg)
             mets = metrics_of(result) if result else {}
@@ -153,6 +155,7 @@ def main(argv):
                 g.create_dataset("A", data=np.array(result["A"], dtype=float))
                 g.create_dataset("states", data=result.get("states", []), dtype=s)
                 ev = [[m["real"], m["imag"]] for m in result.get("modes", [])]
+                ev += [[re, -im] for re, im in ev if im > 0]  # the modes list one root per pair
                 if ev:
                     g.create_dataset("eigenvalues", data=np.array(ev, dtype=float))
             print(f"p2006t sweep: {vt:5.0f} kt, CG {cg:4.1f}% MAC: " + ("ok" if result else "failed: " + msg))

@@ -158,11 +158,28 @@ def footprint(east, north, ok, unit, outdir):
 
 
 def eigenvalues(cases, outdir):
-    """s-plane map of each case's eigenvalues with constant-damping rays."""
-    fig, ax = plt.subplots(figsize=(7, 5.5))
+    """s-plane map of each case's eigenvalues with constant-damping rays, and a zoom on the
+    slow modes (phugoid, spiral) that the fast ones squeeze against the origin."""
+    fig, (ax, az) = plt.subplots(1, 2, figsize=(12, 5.5))
     allr = np.concatenate([np.real(e) for _, e in cases]) if cases else np.zeros(1)
     alli = np.concatenate([np.imag(e) for _, e in cases]) if cases else np.zeros(1)
     reach = max(1e-3, float(np.max(np.abs(np.concatenate([allr, alli])))) * 1.1)
+    slow = np.abs(allr + 1j * alli)
+    slow = slow[(slow > 1e-6) & (slow < 0.1 * reach)]
+    zoom = float(slow.max()) * 1.3 if slow.size else 0.1 * reach
+    for a, r in ((ax, reach), (az, zoom)):
+        s_plane(a, cases, r)
+    ax.set_title("Eigenvalues")
+    az.set_title("Slow modes (zoom)")
+    az.set_xlim(-zoom, 0.3 * zoom)
+    az.set_ylim(-zoom, zoom)
+    if len(cases) <= 12:
+        ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    return save(fig, outdir, "eigenvalues")
+
+
+def s_plane(ax, cases, reach):
     for zeta in (0.1, 0.2, 0.4, 0.6, 0.8):
         th = math.acos(zeta)
         for s in (1, -1):
@@ -176,8 +193,4 @@ def eigenvalues(cases, outdir):
     ax.axhline(0, color="k", lw=0.5)
     ax.set_xlabel("real [1/s]")
     ax.set_ylabel("imaginary [rad/s]")
-    ax.set_title("Eigenvalues")
     ax.grid(alpha=0.3)
-    if len(cases) <= 12:
-        ax.legend(fontsize=7, loc="upper left")
-    return save(fig, outdir, "eigenvalues")
