@@ -34,6 +34,44 @@ Distribution jsbsim_distribution(const std::string& type, double nominal, double
   return d;
 }
 
+// A number of the init file with dispersion=: found by its line, re-read per run (worker.cpp).
+void add_init_parameter(Worker::Impl& w, const fs::path& init_file, const FoundDispersion& f) {
+  if (!w.init_el) w.init_el = parse_xml_file(init_file);
+  // Find the element by line in the parsed init file.
+  std::vector<std::size_t> path;
+  std::function<bool(const Element&)> find = [&](const Element& e) {
+    if (e.loc.line == f.loc.line && e.name == f.element) return true;
+    for (std::size_t i = 0; i < e.children.size(); ++i) {
+      path.push_back(i);
+      if (find(e.children[i])) return true;
+      path.pop_back();
+    }
+    return false;
+  };
+  if (!find(*w.init_el)) throw LoadError(f.loc, "dispersed element not found");
+  const Element* e = &*w.init_el;
+  for (std::size_t i : path) e = &e->children[i];
+  double nominal = 0.0;
+  if (!parse_double(e->trimmed_text(), nominal)) e->fail("a dispersed value must be a number");
+  const double D = e->attr_number("dispersion");
+  if (!(D >= 0.0)) e->fail("dispersion= must not be negative");
+  const std::string type = e->attr_or("type", "gaussian");
+  if (type != "gaussian" && type != "uniform" && type != "gaussiansigned" &&
+      type != "uniformsigned")
+    e->fail("unknown dispersion type \"" + type + "\"");
+  Parameter p;
+  p.name = "initialize/" + e->name + "@" + fs::path(f.loc.file).filename().string() + ":" +
+           std::to_string(f.loc.line);
+  p.unit = e->attr_or("unit", "");
+  p.origin = where(f.loc);
+  p.nominal = nominal;
+  p.dist = jsbsim_distribution(type, nominal, D);
+  p.target = Parameter::Target::kIcElement;
+  p.slot = static_cast<int>(w.ic_sites.size());
+  w.ic_sites.push_back({path, f.loc});
+  w.params.push_back(p);
+}
+
 // Model-file dispersions: the ones the model compiled into slots, then the init file's.
 void model_parameters(Worker::Impl& w, const fs::path& init_file) {
   std::map<std::pair<std::string, int>, const Dispersible*> consumed;
@@ -57,40 +95,7 @@ void model_parameters(Worker::Impl& w, const fs::path& init_file) {
         throw LoadError(f.loc, "dispersion= on <" + f.element +
                                    "> cannot be applied yet (supported: function <value>, "
                                    "<mass_balance> numbers, point masses, initial conditions)");
-      if (!w.init_el) w.init_el = parse_xml_file(init_file);
-      // Find the element by line in the parsed init file.
-      std::vector<std::size_t> path;
-      std::function<bool(const Element&)> find = [&](const Element& e) {
-        if (e.loc.line == f.loc.line && e.name == f.element) return true;
-        for (std::size_t i = 0; i < e.children.size(); ++i) {
-          path.push_back(i);
-          if (find(e.children[i])) return true;
-          path.pop_back();
-        }
-        return false;
-      };
-      if (!find(*w.init_el)) throw LoadError(f.loc, "dispersed element not found");
-      const Element* e = &*w.init_el;
-      for (std::size_t i : path) e = &e->children[i];
-      double nominal = 0.0;
-      if (!parse_double(e->trimmed_text(), nominal)) e->fail("a dispersed value must be a number");
-      const double D = e->attr_number("dispersion");
-      if (!(D >= 0.0)) e->fail("dispersion= must not be negative");
-      const std::string type = e->attr_or("type", "gaussian");
-      if (type != "gaussian" && type != "uniform" && type != "gaussiansigned" &&
-          type != "uniformsigned")
-        e->fail("unknown dispersion type \"" + type + "\"");
-      Parameter p;
-      p.name = "initialize/" + e->name + "@" + fs::path(f.loc.file).filename().string() + ":" +
-               std::to_string(f.loc.line);
-      p.unit = e->attr_or("unit", "");
-      p.origin = where(f.loc);
-      p.nominal = nominal;
-      p.dist = jsbsim_distribution(type, nominal, D);
-      p.target = Parameter::Target::kIcElement;
-      p.slot = static_cast<int>(w.ic_sites.size());
-      w.ic_sites.push_back({path, f.loc});
-      w.params.push_back(p);
+      add_init_parameter(w, init_file, f);
     }
   }
 }
