@@ -91,13 +91,12 @@ Eigen::Matrix3d ned_to_ecef_geocentric(double lat_gc_rad, double lon_rad) {
 
 // Built from the direction cosines of the position vector, as FGLocation does (not from atan2
 // and sin/cos of the angle), so that the matrix matches JSBSim's to round-off.
-Eigen::Matrix3d ned_to_ecef(const Eigen::Vector3d& r, const Planet&) {
-  const double radius = r.norm();
+Eigen::Matrix3d ned_to_ecef(const Eigen::Vector3d& r, const Planet& p) {
   const double rxy = rxy_of(r);
   const double slon = rxy == 0.0 ? 0.0 : r.y() / rxy;
   const double clon = rxy == 0.0 ? 1.0 : r.x() / rxy;
-  const double slat = radius == 0.0 ? 0.0 : r.z() / radius;
-  const double clat = radius == 0.0 ? 1.0 : rxy / radius;
+  const Geodetic g = ecef_to_geodetic(r, p);
+  const double slat = std::sin(g.lat_rad), clat = std::cos(g.lat_rad);
   Eigen::Matrix3d ecef_to_ned;
   ecef_to_ned << -clon * slat, -slon * slat, clat,  //
       -slon, clon, 0.0,                             //

@@ -21,7 +21,7 @@ double gravity_accel_at_radius(double radius_ft, const Planet& p);
 // FGInertial::GetTl2ec: a local NED -> ECEF rotation whose "down" is the gravity direction
 // (J2 gravitation minus the centrifugal term at the sea-level point below) for kWgs84J2, or the
 // direction to the centre for kStandard. JSBSim uses it where it needs a plumb-line frame; its
-// state propagation uses the geocentric frame of geodesy.h instead.
+// state propagation uses the geodetic local frame of geodesy.h instead.
 Eigen::Matrix3d plumb_ned_to_ecef(const Eigen::Vector3d& r_ecef_ft, const Planet& p,
                                   GravityModel model);
 

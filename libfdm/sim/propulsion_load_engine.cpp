@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include "libfdm/parse/units.h"
+#include "libfdm/sim/fcs_properties.h"
 #include "libfdm/sim/propulsion_load.h"
 
 namespace sortie {
@@ -44,6 +45,7 @@ const Element* find_kind(const Element& holder, const Element& doc,
 }
 
 void define_controls(Model& m, EngineModel& e, int n, const SourceLoc& loc) {
+  add_engine_controls(m);  // FGFCS's per-engine command/position channels, in engine order
   auto def = [&](const char* base) {
     return m.props.define(indexed_name(base, n), kReadWrite, 0.0, loc);
   };

@@ -87,19 +87,23 @@ TEST(Geodesy, GeodeticLatitudeExceedsGeocentricAt45) {
   EXPECT_NEAR(geocentric_latitude(r), std::atan((1.0 - e2) * std::tan(phi)), 1e-15);
 }
 
-TEST(Geodesy, NedFrameIsGeocentricAndOrthonormal) {
+TEST(Geodesy, NedFrameIsGeodeticAndOrthonormal) {
   const Planet p = default_planet();
   const Eigen::Vector3d r = geodetic_to_ecef({40.0 * kDeg, -75.0 * kDeg, 10000.0}, p);
   const Eigen::Matrix3d m = ned_to_ecef(r, p);
   EXPECT_LT((m.transpose() * m - Eigen::Matrix3d::Identity()).norm(), 1e-15);
   EXPECT_NEAR(m.determinant(), 1.0, 1e-15);
-  // Down points to the centre (JSBSim's local frame uses the geocentric latitude).
-  EXPECT_LT((m.col(2) + r.normalized()).norm(), 1e-15);
+  // Down is along the ellipsoid normal: JSBSim 1.3's FGLocation builds the local frame from the
+  // geodetic latitude (the gear of c172x/f16 stand level on flat ground only in that frame).
+  const double lat = 40.0 * kDeg, lon = -75.0 * kDeg;
+  const Eigen::Vector3d normal(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon),
+                               std::sin(lat));
+  EXPECT_LT((m.col(2) + normal).norm(), 1e-13);
   // East is horizontal and along +lon.
   EXPECT_NEAR(m(2, 1), 0.0, 0.0);
   EXPECT_NEAR(m.col(1).dot(Eigen::Vector3d(-std::sin(-75 * kDeg), std::cos(-75 * kDeg), 0)), 1.0,
               1e-15);
-  EXPECT_LT((ned_to_ecef_geocentric(geocentric_latitude(r), ecef_longitude(r)) - m).norm(), 1e-15);
+  EXPECT_LT((ned_to_ecef_geocentric(lat, ecef_longitude(r)) - m).norm(), 1e-13);
 }
 
 TEST(Geodesy, SeaLevelRadius) {

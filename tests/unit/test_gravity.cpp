@@ -74,7 +74,9 @@ TEST(Gravity, PlumbFrameTiltsTowardTheEquatorByTheDeflection) {
   const Eigen::Vector3d geodetic_down(-std::cos(phi), 0.0, -std::sin(phi));
   EXPECT_LT(std::acos(std::min(1.0, plumb.col(2).dot(geodetic_down))), 1e-3);
   const Eigen::Matrix3d std_frame = plumb_ned_to_ecef(r, p, GravityModel::kStandard);
-  EXPECT_LT((std_frame - ned_to_ecef(r, p)).norm(), 1e-15);
+  // Standard gravity: down is toward the centre (the geocentric frame).
+  EXPECT_LT((std_frame - ned_to_ecef_geocentric(geocentric_latitude(r), ecef_longitude(r))).norm(),
+            1e-15);
 }
 
 TEST(Planet, DefaultsAreJsbsimWgs84) {

@@ -75,13 +75,13 @@ double reference_first(const std::string& script, const std::string& column) {
   return table.column("/fdm/jsbsim/" + column).front();
 }
 
-TEST(GroundReference, DISABLED_C172xGearAtTheFirstFrame) {
+TEST(GroundReference, C172xGearAtTheFirstFrame) {
   const double ours = first_gear_force("c172x");
   const double jsbsim = reference_first("c1723", "forces/fbz-gear-lbs");
   EXPECT_NEAR(ours, jsbsim, 1e-6 * std::abs(jsbsim)) << ours << " vs " << jsbsim;
 }
 
-TEST(GroundReference, DISABLED_F16GearAtTheFirstFrame) {
+TEST(GroundReference, F16GearAtTheFirstFrame) {
   const double ours = first_gear_force("f16");
   const double jsbsim = reference_first("f16_test", "forces/fbz-gear-lbs");
   EXPECT_NEAR(ours, jsbsim, 1e-6 * std::abs(jsbsim)) << ours << " vs " << jsbsim;
