@@ -175,6 +175,17 @@ void auxiliary(const Model& m, const Frames& f, State& s, Frames& out) {
       structural_to_body(get3(v, k.rp_x, k.rp_y, k.rp_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
   const Vector3d vmac = f.Tb2l * rp_body;
   v[k.h_b_mac] = v[k.bw] > 0.0 ? (v[k.h_agl] - vmac[2]) / v[k.bw] : 0.0;
+  // Pilot accelerations: JSBSim's auxiliary runs before the forces, so it sees the body
+  // acceleration and inertial angular acceleration of the previous evaluation.
+  const double g0 = standard_gravity_fps2(m.planet);
+  const Vector3d body_accel = get3(v, k.body_ax, k.body_ay, k.body_az);
+  const Vector3d pqri_dot = get3(v, k.pidot, k.qidot, k.ridot);
+  const Vector3d w = s.x.w_bi;
+  const Vector3d eye =
+      structural_to_body(get3(v, k.ep_x, k.ep_y, k.ep_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
+  const Vector3d a_pilot = body_accel + pqri_dot.cross(eye) + w.cross(w.cross(eye));
+  set3(v, k.a_pilot_x, k.a_pilot_y, k.a_pilot_z, a_pilot);
+  set3(v, k.n_pilot_x, k.n_pilot_y, k.n_pilot_z, a_pilot / g0);
 }
 
 void mass_properties(const Model& m, State& s, Matrix3d& J) {
@@ -416,17 +427,11 @@ void accelerations(const Model& m, const Frames& f, const Matrix3d& J, const Vec
   s.xdot.v_dot = uvwi_dot;
   s.xdot.r_dot = s.x.v_eci;
   s.xdot.q_dot = quat_derivative(s.x.q_i2b, s.x.w_bi);
-  // Pilot accelerations and load factors (JSBSim's auxiliary, from these accelerations).
-  const double g0 = standard_gravity_fps2(m.planet);
-  const Vector3d ncg = body_accel / g0;
+  // Load factors from this evaluation's accelerations (trim targets read them).
+  const Vector3d ncg = body_accel / standard_gravity_fps2(m.planet);
   v[k.Nx] = ncg[0];
   v[k.Ny] = ncg[1];
   v[k.Nz] = -ncg[2];
-  const Vector3d eye =
-      structural_to_body(get3(v, k.ep_x, k.ep_y, k.ep_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
-  const Vector3d a_pilot = body_accel + pqri_dot.cross(eye) + w.cross(w.cross(eye));
-  set3(v, k.a_pilot_x, k.a_pilot_y, k.a_pilot_z, a_pilot);
-  set3(v, k.n_pilot_x, k.n_pilot_y, k.n_pilot_z, a_pilot / g0);
   v[k.load_factor] = mass != 0.0 ? v[k.fwz_aero] / (mass * kSlugToLb) : 0.0;
 }
 

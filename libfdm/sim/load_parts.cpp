@@ -64,7 +64,9 @@ void ModelCompiler::compile_document(const Element& root) {
       el.fail("<buoyant_forces> (gas cells) is not supported yet; refusing to fly this model "
               "without them");
     } else if (n == "input") {
-      el.fail("<input> (socket input) is not supported");
+      // A socket for an external program (FlightGear, a GUI): nothing to do in a batch run,
+      // which is how JSBSim's batch executable treats it when no client connects.
+      m.notes.push_back("<input> (socket input) ignored: sortie runs in batch mode");
     } else {
       el.fail("unknown top-level element <" + n + "> in an aircraft file");
     }

@@ -104,7 +104,7 @@ void load_thruster(ModelCompiler& mc, const Element& thr, int index, EngineModel
     std::filesystem::path p;
     const std::filesystem::path dirs[] = {mc.aircraft_dir / "Engines", mc.aircraft_dir / "engines",
                                           mc.aircraft_dir / "Engine", mc.aircraft_dir / "engine",
-                                          mc.paths.engine_dir};
+                                          mc.aircraft_dir, mc.paths.engine_dir};
     if (std::filesystem::path(name).extension() != ".xml") name += ".xml";
     for (const auto& d : dirs)
       if (p.empty() && std::filesystem::is_regular_file(d / name)) p = d / name;

@@ -80,8 +80,7 @@ Element read_root(const fs::path& file, const char* expected) {
 
 Simulation Simulation::load(const RunOptions& o) {
   Simulation sim;
-  sim.xml_ = std::make_shared<std::vector<Element>>();
-  sim.xml_->reserve(16);
+  sim.xml_ = std::make_shared<std::deque<Element>>();
   std::string aircraft = o.aircraft, init = o.initfile;
   const Element* script_el = nullptr;
   if (!o.script.empty()) {
@@ -99,11 +98,23 @@ Simulation Simulation::load(const RunOptions& o) {
   sim.model_ = std::make_shared<Model>(compile_model(src, paths, directives));
   Model& m = *sim.model_;
   FunctionCompiler fc{m.props, {}, {}};
-  if (script_el) sim.script_ = parse_script(*script_el, fc);
+  const fs::path script_dir = (o.root / o.script).parent_path();
+  if (script_el) {
+    // JSBSim loads a script's <output> directives (and the templates their file= brings, such
+    // as unitconversions.xml) before its events, whose notify items may apply those templates.
+    for (const Element* out : script_el->children_named("output")) {
+      if (!out->has_attr("file")) continue;
+      sim.xml_->push_back(merge_output_file(*out, {o.root, src.folder, script_dir}));
+      for (const Element* f : sim.xml_->back().children_named("function"))
+        if (f->attr_or("type", "") == "template") fc.add_template(*f);
+    }
+    sim.script_ = parse_script(*script_el, fc);
+  }
   for (const auto& d : o.logdirectives) directives.push_back(read_root(o.root / d, "output"));
   if (sim.script_)
     for (const Element* e : sim.script_->outputs) directives.push_back(*e);
-  for (auto& d : directives) sim.xml_->push_back(merge_output_file(d, {o.root, src.folder}));
+  for (auto& d : directives)
+    sim.xml_->push_back(merge_output_file(d, {o.root, src.folder, script_dir}));
   const std::size_t first_output = sim.xml_->size() - directives.size();
   for (std::size_t i = first_output; i < sim.xml_->size(); ++i) {
     OutputParseOptions po;

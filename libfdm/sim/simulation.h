@@ -3,6 +3,7 @@
 // This is JSBSim's executive loop (RunIC, then Run() per frame) without its god object: each
 // frame calls the script, the integrator, the derivative function and the outputs in order.
 #include <filesystem>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -82,7 +83,7 @@ class Simulation {
   bool check_finite();
 
   std::shared_ptr<Model> model_;
-  std::shared_ptr<std::vector<Element>> xml_;  // documents the specs point into
+  std::shared_ptr<std::deque<Element>> xml_;  // documents the specs point into (stable)
   std::optional<ScriptSpec> script_;
   ScriptState script_state_;
   std::vector<std::unique_ptr<OutputSpec>> output_specs_;

@@ -142,8 +142,8 @@ void write_reset(const fs::path& root, const Eigen::Vector3d& euler_deg,
 }
 
 // NESC states the case in the geodetic local frame (V_NED = (400, 400, 0), heading 45, pitch
-// theta); our local frame, like JSBSim's, is geocentric, tilted by delta = geodetic - geocentric
-// latitude (0.19 deg here) about east. Convert the attitude and the velocity.
+// theta). Our local frame is geodetic too (delta = 0); a nonzero delta rotates attitude and
+// velocity from a frame tilted by delta about east.
 void write_reset_geodetic(const fs::path& root, double theta_deg, double delta_rad,
                           double alt_ic_ft) {
   const double d2r = std::numbers::pi / 180.0, c = std::cos(delta_rad), s = std::sin(delta_rad);
@@ -208,7 +208,7 @@ Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft, double 
   Eval e{{},
          get("forces/fbz-aero-lbs"),
          get("position/h-sl-ft"),
-         (get("position/lat-geod-deg") - get("position/lat-gc-deg")) * std::numbers::pi / 180.0,
+         0.0,  // the local frame is geodetic, as NESC's: no tilt between the two
          get("velocities/ve-kts"),
          get("daveml/control/longLQRsw"),
          get("daveml/control/throttleLQRsw")};

@@ -72,7 +72,10 @@ double column_tolerance(const std::string& name, const std::vector<double>& expe
   double max_abs = 0.0;
   for (double v : expected)
     if (std::isfinite(v)) max_abs = std::max(max_abs, std::abs(v));
-  const double floor = std::max(tol.noise_floor ? noise_floor(name) : 0.0, 1e-12 * max_abs);
+  double floor = std::max(tol.noise_floor ? noise_floor(name) : 0.0, 1e-12 * max_abs);
+  const bool deg = name.find("-deg") != std::string::npos || name.ends_with("_deg");
+  if (deg) floor = std::max(floor, tol.abs_floor_deg);
+  if (name.find("rad_sec") != std::string::npos) floor = std::max(floor, tol.abs_floor_rad_s);
   return std::max(
       {tol.range_fraction * column_range(expected), tol.magnitude_fraction * max_abs, floor});
 }

@@ -45,6 +45,8 @@ struct Tolerance {
   double range_fraction = 0.0;      // of the column's range in JSBSim's output
   double magnitude_fraction = 0.0;  // of its largest magnitude (the larger of the two applies)
   bool noise_floor = true;          // absolute floors for physically-zero columns (by unit)
+  double abs_floor_deg = 0.0;       // further absolute floors for angle [deg] and
+  double abs_floor_rad_s = 0.0;     // angular-rate [rad/s] columns
   double t_max = std::numeric_limits<double>::infinity();  // compare records up to this time
 };
 

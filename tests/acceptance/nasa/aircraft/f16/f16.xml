@@ -52,13 +52,10 @@
     <property value="10013.0"> fcs/f16/altitude-cmd-ft </property>
     <property value="287.8088596053291"> fcs/f16/keas-cmd </property>
     <property value="45.0"> fcs/f16/course-cmd-deg </property>
-    <!-- The control law's Euler angles are relative to the geodetic horizon; ours (as JSBSim's)
-         are relative to the geocentric one, tilted by delta = geodetic - geocentric latitude about
-         east. First-order corrections (errors of order delta^2, 1e-5 rad here). -->
+    <!-- The control law's Euler angles are relative to the geodetic horizon, as ours (and JSBSim
+         1.3's) are: the correction below, kept for decks on a geocentric frame, is zero. -->
     <function name="fcs/f16/delta-lat-deg">
-      <product> <difference> <property>position/lat-geod-rad</property>
-                             <property>position/lat-gc-rad</property> </difference>
-                <value>57.29577951308232</value> </product>
+      <value>0.0</value>
     </function>
     <function name="fcs/f16/theta-geod-deg">
       <sum> <property>attitude/theta-deg</property>
