@@ -168,6 +168,8 @@ std::string export_run(const fs::path& archive, int k, const fs::path& dir,
     std::snprintf(b, sizeof b, " --simulation-rate=%.17g", *spec.dt);
     cmd += b;
   }
+  // The run's random streams (random functions, turbulence, sensor noise), as the campaign drew.
+  cmd += " --run-seed=" + std::to_string(run_seed(spec.seed, k));
   cmd += " --logdirectivefile=campaign_output.xml --output-dir=." + props;
   write_file(dir / "run.sh", "#!/bin/sh\n# Run " + std::to_string(k) + " of campaign " + c.name +
                                  " (exported by sortie export)\ncd \"$(dirname \"$0\")\" && exec " +

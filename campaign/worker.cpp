@@ -239,6 +239,7 @@ RunResult Worker::run(int index, const std::vector<double>& values) {
   try {
     w.sim.restore(w.initial);
     w.sim.state().rng = RngStream{r.seed, 0};
+    w.sim.state().stream_run = r.seed;  // turbulence and sensor noise: this run's own streams
     apply_values(w, values);
     w.sim.run_ic();
     State& s = w.sim.state();

@@ -49,13 +49,25 @@ ParsedRun parse_run_args(const std::vector<std::string>& args) {
       if (!parse_number(*v, x) || x < 0) return p.error = "--end-time needs a time in seconds", p;
       p.options.end_time = x;
     } else if ((v = value_of(a, "--simulation-rate"))) {
-      if (!parse_number(*v, x) || x <= 0) return p.error = "--simulation-rate needs a positive number", p;
+      if (!parse_number(*v, x) || x <= 0)
+        return p.error = "--simulation-rate needs a positive number", p;
       p.options.dt = x < 1.0 ? x : 1.0 / x;
     } else if ((v = value_of(a, "--property"))) {
       auto eq = v->rfind('=');
       if (eq == std::string::npos || !parse_number(v->substr(eq + 1), x))
         return p.error = "--property needs name=value, got \"" + *v + "\"", p;
       p.options.properties.emplace_back(v->substr(0, eq), x);
+    } else if ((v = value_of(a, "--run-seed"))) {
+      std::size_t used = 0;
+      unsigned long long seed = 0;
+      try {
+        seed = std::stoull(*v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || used != v->size() || (*v)[0] == '-')
+        return p.error = "--run-seed needs an unsigned integer, got \"" + *v + "\"", p;
+      p.options.run_seed = seed;
     } else if (a == "--no-output") {
       p.options.outputs = false;
     } else if (a == "--catalog") {
@@ -75,19 +87,22 @@ ParsedRun parse_run_args(const std::vector<std::string>& args) {
 }
 
 void print_run_help() {
-  std::cout << "usage: sortie run [options] [script]\n"
-               "  --script=FILE            JSBSim script (relative to --root)\n"
-               "  --aircraft=NAME          aircraft (when no script)\n"
-               "  --initfile=NAME          initialization file in the aircraft folder\n"
-               "  --root=DIR               JSBSim root (aircraft/, engine/, systems/, scripts/)\n"
-               "  --logdirectivefile=FILE  output directive (repeatable)\n"
-               "  --output-dir=DIR         where output files go (default: the root, as JSBSim)\n"
-               "  --property=NAME=VALUE    set a property before the run\n"
-               "  --simulation-rate=R      frame rate in Hz, or dt in s when below 1\n"
-               "  --end-time=T             end time [s]\n"
-               "  --no-output              write no output files (benchmarks)\n"
-               "  --catalog                list the properties and exit\n"
-               "  --suspend --realtime --nice --nohighlight --outputlogfile=F  accepted, no effect\n";
+  std::cout
+      << "usage: sortie run [options] [script]\n"
+         "  --script=FILE            JSBSim script (relative to --root)\n"
+         "  --aircraft=NAME          aircraft (when no script)\n"
+         "  --initfile=NAME          initialization file in the aircraft folder\n"
+         "  --root=DIR               JSBSim root (aircraft/, engine/, systems/, scripts/)\n"
+         "  --logdirectivefile=FILE  output directive (repeatable)\n"
+         "  --output-dir=DIR         where output files go (default: the root, as JSBSim)\n"
+         "  --property=NAME=VALUE    set a property before the run\n"
+         "  --simulation-rate=R      frame rate in Hz, or dt in s when below 1\n"
+         "  --end-time=T             end time [s]\n"
+         "  --no-output              write no output files (benchmarks)\n"
+         "  --run-seed=N             random streams of the campaign run with seed N\n"
+         "                           (written by sortie export)\n"
+         "  --catalog                list the properties and exit\n"
+         "  --suspend --realtime --nice --nohighlight --outputlogfile=F  accepted, no effect\n";
 }
 
 void print_catalog(const Model& m) {
@@ -110,7 +125,8 @@ int run_parsed(const ParsedRun& p) {
     install_trim_hooks(sim, p.options.output_dir.empty() ? p.options.root : p.options.output_dir);
     const auto t0 = std::chrono::steady_clock::now();
     const RunStatus st = sim.run();
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::cerr << "sortie run: " << to_string(st) << " at t = " << sim.state().t << " s after "
               << sim.state().frame << " frames (" << wall << " s wall)";
     if (!sim.status_message().empty()) std::cerr << ": " << sim.status_message();

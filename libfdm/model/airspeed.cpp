@@ -13,7 +13,11 @@ double pitot_total_pressure(double mach, double p) {
   constexpr double c = 2.0 * b;
   constexpr double d = 1.0 / (g - 1.0);
   if (mach < 0) return p;
-  if (mach < 1) return p * std::pow((1.0 + a * mach * mach), b);
+  if (mach < 1) {
+    // x^(gamma/(gamma-1)) with gamma 1.4: x^3.5 (b is 3.5 to 4e-16; pow is slow here).
+    const double x = 1.0 + a * mach * mach;
+    return p * (x * x * x * std::sqrt(x));
+  }
   // A normal shock stands ahead of the probe: Rayleigh pitot formula.
   const double coeff = std::pow(0.5 * (g + 1.0), b) * std::pow((g + 1.0) / (g - 1.0), d);
   return p * coeff * std::pow(mach, c) / std::pow(c * mach * mach - 1.0, d);
@@ -25,12 +29,13 @@ double mach_from_impact_pressure(double qc, double p) {
   constexpr double b = (g - 1.0) / g;
   constexpr double c = 2.0 / b;
   constexpr double d = 0.5 * a;
-  const double coeff =
-      std::pow(0.5 * (g + 1.0), -0.25 * c) * std::pow(0.5 * (g + 1.0) / g, -0.5 * d);
   const double ratio = qc / p + 1;
   double m = std::sqrt(a * (std::pow(ratio, b) - 1.0));
-  if (m > 1.0)
+  if (m > 1.0) {
+    const double coeff =
+        std::pow(0.5 * (g + 1.0), -0.25 * c) * std::pow(0.5 * (g + 1.0) / g, -0.5 * d);
     for (int i = 0; i < 10; i++) m = coeff * std::sqrt(ratio * std::pow(1 - 1.0 / (c * m * m), d));
+  }
   return m;
 }
 
@@ -54,7 +59,9 @@ AirData air_data(double mach, double qbar, double p, double t) {
   d.total_temperature_r = total_temperature(t, mach);
   d.total_pressure_psf = pitot_total_pressure(mach, p);
   if (std::abs(mach) > 0.0) {
-    d.vcas_fps = vcalibrated_from_mach(mach, p);
+    // vcalibrated_from_mach, reusing the total pressure.
+    d.vcas_fps = std_sea_level_sound_speed() *
+                 mach_from_impact_pressure(d.total_pressure_psf - p, atmo::kStdSlPressurePsf);
     d.veas_fps = vequivalent_from_qbar(qbar);
   }
   return d;

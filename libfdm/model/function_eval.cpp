@@ -26,8 +26,16 @@ struct Args {
   const double* v;
   RngStream& rng;
   double next() {
-    double x = eval_node(p, child, v, rng);
-    child += p.nodes[child].size;
+    // Leaves (most nodes) are read here rather than through a call.
+    const Expr::Node& c = p.nodes[child];
+    double x;
+    if (c.op == Op::kProp)
+      x = v[c.ref];
+    else if (c.op == Op::kConst)
+      x = c.c0;
+    else
+      x = eval_node(p, child, v, rng);
+    child += c.size;
     return x;
   }
 };

@@ -47,7 +47,9 @@ double geocentric_latitude(const Eigen::Vector3d& r) {
 
 // Fukushima (2006), "Transformation from Cartesian to geodetic coordinates accelerated by
 // Halley's method", one iteration, arranged as JSBSim arranges it so the round-off matches.
-Geodetic ecef_to_geodetic(const Eigen::Vector3d& r, const Planet& p) {
+namespace {
+
+Geodetic fukushima(const Eigen::Vector3d& r, const Planet& p, bool angles) {
   const Ellipse e = ellipse_of(p);
   const double rxy = rxy_of(r);
   const double s0 = std::fabs(r.z());
@@ -67,10 +69,37 @@ Geodetic ecef_to_geodetic(const Eigen::Vector3d& r, const Planet& p) {
   const double s12 = s1 * s1;
   const double cc2 = cc * cc;
   Geodetic g;
-  g.lat_rad = (r.z() >= 0.0 ? 1.0 : -1.0) * std::atan(s1 / cc);
-  g.lon_rad = ecef_longitude(r);
-  g.h_ft = (rxy * cc + s0 * s1 - e.a * std::sqrt(e.ec2 * s12 + cc2)) / std::sqrt(s12 + cc2);
+  const double sign = r.z() >= 0.0 ? 1.0 : -1.0;
+  const double t = s1 / cc;
+  if (angles) {
+    g.lat_rad = sign * std::atan(t);
+    g.lon_rad = ecef_longitude(r);
+  }
+  const double norm = std::sqrt(s12 + cc2);
+  g.h_ft = (rxy * cc + s0 * s1 - e.a * std::sqrt(e.ec2 * s12 + cc2)) / norm;
+  // sin(atan(t)) = t / sqrt(1 + t^2), cos(atan(t)) = 1 / sqrt(1 + t^2).
+  if (std::isfinite(t)) {
+    g.cos_lat = 1.0 / std::sqrt(1.0 + t * t);
+    g.sin_lat = sign * t * g.cos_lat;
+  } else {
+    g.cos_lat = 0.0;
+    g.sin_lat = std::isnan(t) ? t : sign * (t > 0.0 ? 1.0 : -1.0);
+  }
+  if (rxy != 0.0) {
+    g.sin_lon = r.y() / rxy;
+    g.cos_lon = r.x() / rxy;
+  }
   return g;
+}
+
+}  // namespace
+
+Geodetic ecef_to_geodetic(const Eigen::Vector3d& r, const Planet& p) {
+  return fukushima(r, p, true);
+}
+
+Geodetic ecef_to_geodetic_no_angles(const Eigen::Vector3d& r, const Planet& p) {
+  return fukushima(r, p, false);
 }
 
 Eigen::Vector3d geocentric_to_ecef(double lat_gc_rad, double lon_rad, double radius_ft) {
@@ -92,11 +121,12 @@ Eigen::Matrix3d ned_to_ecef_geocentric(double lat_gc_rad, double lon_rad) {
 // Built from the direction cosines of the position vector, as FGLocation does (not from atan2
 // and sin/cos of the angle), so that the matrix matches JSBSim's to round-off.
 Eigen::Matrix3d ned_to_ecef(const Eigen::Vector3d& r, const Planet& p) {
-  const double rxy = rxy_of(r);
-  const double slon = rxy == 0.0 ? 0.0 : r.y() / rxy;
-  const double clon = rxy == 0.0 ? 1.0 : r.x() / rxy;
-  const Geodetic g = ecef_to_geodetic(r, p);
-  const double slat = std::sin(g.lat_rad), clat = std::cos(g.lat_rad);
+  return ned_to_ecef(ecef_to_geodetic(r, p));
+}
+
+Eigen::Matrix3d ned_to_ecef(const Geodetic& g) {
+  const double slon = g.sin_lon, clon = g.cos_lon;
+  const double slat = g.sin_lat, clat = g.cos_lat;
   Eigen::Matrix3d ecef_to_ned;
   ecef_to_ned << -clon * slat, -slon * slat, clat,  //
       -slon, clon, 0.0,                             //
@@ -105,8 +135,12 @@ Eigen::Matrix3d ned_to_ecef(const Eigen::Vector3d& r, const Planet& p) {
 }
 
 double sea_level_radius(const Eigen::Vector3d& r, const Planet& p) {
+  return sea_level_radius(ecef_to_geodetic(r, p), p);
+}
+
+double sea_level_radius(const Geodetic& g, const Planet& p) {
   const Ellipse e = ellipse_of(p);
-  const double s = std::sin(ecef_to_geodetic(r, p).lat_rad);
+  const double s = g.sin_lat;
   return e.a / std::sqrt(1 + e.e2 * s * s / e.ec2);
 }
 

@@ -15,7 +15,7 @@ namespace {
 // Written in JSBSim's order of operations so the result matches it to round-off.
 Eigen::Vector3d j2_gravitation(const Eigen::Vector3d& r_ecef, const Planet& p) {
   const double r = r_ecef.norm();
-  const double sin_lat = std::sin(geocentric_latitude(r_ecef));
+  const double sin_lat = r > 0.0 ? r_ecef.z() / r : 0.0;  // sine of the geocentric latitude
   const double a_over_r = p.semimajor_ft / r;
   const double pre = 1.5 * p.j2 * a_over_r * a_over_r;
   const double xy = 1.0 - 5.0 * (sin_lat * sin_lat);

@@ -13,12 +13,11 @@ namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr double kFtToM = 0.3048;
 
-// Great-circle distance on a sphere of radius `r` between two (lon, lat) points [ft]
-// (haversine, as JSBSim's FGLocation::GetDistanceTo; lat1 geocentric, lat2 as given).
-double great_circle(double r, double lon1, double lat1, double lon2, double lat2) {
-  const double s_lat = std::sin(0.5 * (lat2 - lat1));
-  const double s_lon = std::sin(0.5 * (lon2 - lon1));
-  const double a = s_lat * s_lat + std::cos(lat1) * std::cos(lat2) * s_lon * s_lon;
+// Great-circle distance on a sphere of radius `r` [ft] (haversine, as JSBSim's
+// FGLocation::GetDistanceTo), from the sines of the half differences in latitude and longitude
+// and the cosines of the two latitudes.
+double great_circle(double r, double s_lat, double s_lon, double c_lat1, double c_lat2) {
+  const double a = s_lat * s_lat + c_lat1 * c_lat2 * s_lon * s_lon;
   return 2.0 * r * std::atan2(std::sqrt(a), std::sqrt(1.0 - a));
 }
 
@@ -61,6 +60,7 @@ void publish_orbital_elements(const Model& m, State& s) {
   if (vr < 0.0) nu = 360.0 - nu;
   const double apo = h * h / (gm * (1.0 - ecc));
   const double peri = h * h / (gm * (1.0 + ecc));
+  const double sma = 0.5 * (apo + peri);  // semi-major axis
   v[k.orb_h] = h;
   v[k.orb_incl] = incl;
   v[k.orb_raan] = raan;
@@ -70,7 +70,7 @@ void publish_orbital_elements(const Model& m, State& s) {
   v[k.orb_apo] = apo;
   v[k.orb_peri] = peri;
   v[k.orb_period] =
-      ecc < 1.0 ? 2.0 * std::numbers::pi * std::pow(0.5 * (apo + peri), 1.5) / std::sqrt(gm) : 0.0;
+      ecc < 1.0 ? 2.0 * std::numbers::pi * (sma * std::sqrt(sma)) / std::sqrt(gm) : 0.0;
 }
 
 void publish_distance_from_start(const Model& m, const Frames& f, State& s) {
@@ -78,12 +78,19 @@ void publish_distance_from_start(const Model& m, const Frames& f, State& s) {
   auto& v = s.v;
   const StartPoint& p = s.start;
   const double r = f.r_ecef.norm();
-  const double lat = v[k.lat_gc_rad], lon = v[k.lon_rad], lat_geod = v[k.lat_geod_rad];
-  v[k.dist_lon] = great_circle(r, lon, lat, p.lon_rad, lat_geod) * kFtToM;
-  v[k.dist_lat] = great_circle(r, lon, lat, lon, p.lat_geod_rad) * kFtToM;
-  v[k.dist_mag] = great_circle(r, lon, lat, p.lon_rad, p.lat_geod_rad) * kFtToM;
-  const Eigen::Vector3d ned =
-      ned_to_ecef(p.r_ecef_ft, m.planet).transpose() * (f.r_ecef - p.r_ecef_ft);
+  // JSBSim measures from the geocentric latitude of the vehicle to the geodetic latitudes of
+  // the start (or of the vehicle, for the longitude-only distance).
+  const double lat = v[k.lat_gc_rad], lon = v[k.lon_rad], lat_geod = f.geo.lat_rad;
+  const double rxy = std::hypot(f.r_ecef[0], f.r_ecef[1]);
+  const double c_lat = r > 0.0 ? rxy / r : 1.0;  // cos of the geocentric latitude
+  const double s_dlon = std::sin(0.5 * (p.lon_rad - lon));
+  const double s_dlat_start = std::sin(0.5 * (p.lat_geod_rad - lat));
+  const double s_dlat_self = std::sin(0.5 * (lat_geod - lat));
+  v[k.dist_lon] = great_circle(r, s_dlat_self, s_dlon, c_lat, f.geo.cos_lat) * kFtToM;
+  // Along a meridian the haversine reduces to r |dlat| (2 atan2(|sin(d/2)|, |cos(d/2)|) = |d|).
+  v[k.dist_lat] = r * std::abs(p.lat_geod_rad - lat) * kFtToM;
+  v[k.dist_mag] = great_circle(r, s_dlat_start, s_dlon, c_lat, p.cos_lat) * kFtToM;
+  const Eigen::Vector3d ned = p.Tec2l * (f.r_ecef - p.r_ecef_ft);
   v[k.from_start_n] = ned[0];
   v[k.from_start_e] = ned[1];
   v[k.from_start_u] = -ned[2];

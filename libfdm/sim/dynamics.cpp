@@ -1,5 +1,4 @@
 #include "libfdm/sim/dynamics.h"
-#include "libfdm/sim/mass_dispersion.h"
 
 #include <cmath>
 #include <numbers>
@@ -9,9 +8,10 @@
 #include "libfdm/sim/derived.h"
 #include "libfdm/sim/environment_stage.h"
 #include "libfdm/sim/frames.h"
+#include "libfdm/sim/ground_friction.h"
+#include "libfdm/sim/mass_dispersion.h"
 #include "libfdm/sim/propulsion_parts.h"
 #include "libfdm/sim/propulsion_run.h"
-#include "libfdm/sim/ground_friction.h"
 #include "libfdm/sim/stages.h"
 #include "libfdm/sim/winds.h"
 
@@ -32,7 +32,8 @@ Frames compute_frames(const Model& m, const State& s) {
   f.Ti2ec = eci_to_ecef(s.x.epa);
   f.Tec2i = f.Ti2ec.transpose();
   f.r_ecef = f.Ti2ec * s.x.r_eci;
-  f.Tl2ec = ned_to_ecef(f.r_ecef, m.planet);
+  f.geo = ecef_to_geodetic(f.r_ecef, m.planet);
+  f.Tl2ec = ned_to_ecef(f.geo);
   f.Tec2l = f.Tl2ec.transpose();
   f.Ti2b = quat_to_matrix(s.x.q_i2b);
   f.Tb2i = f.Ti2b.transpose();
@@ -48,7 +49,7 @@ Frames compute_frames(const Model& m, const State& s) {
 void publish_position(const Model& m, const Frames& f, State& s) {
   const CoreSlots& k = m.s;
   auto& v = s.v;
-  const Geodetic g = ecef_to_geodetic(f.r_ecef, m.planet);
+  const Geodetic& g = f.geo;
   const double lat_gc = geocentric_latitude(f.r_ecef);
   const double radius = f.r_ecef.norm();
   v[k.h_sl] = g.h_ft;
@@ -64,7 +65,7 @@ void publish_position(const Model& m, const Frames& f, State& s) {
   v[k.h_agl] = g.h_ft - v[k.terrain_elev];
   v[k.h_agl_km] = v[k.h_agl] * 0.0003048;
   v[k.radius] = radius;
-  v[k.sl_radius] = sea_level_radius(f.r_ecef, m.planet);
+  v[k.sl_radius] = sea_level_radius(g, m.planet);
   v[k.terrain_radius] = v[k.sl_radius] + v[k.terrain_elev];
   v[k.epa] = s.x.epa;
   set3(v, k.eci_x, k.eci_y, k.eci_z, s.x.r_eci);
@@ -109,8 +110,20 @@ void publish_attitude_and_velocity(const Model& m, const Frames& f, State& s) {
 void auxiliary(const Model& m, const Frames& f, State& s, Frames& out) {
   const CoreSlots& k = m.s;
   auto& v = s.v;
-  const double cphi = std::cos(v[k.phi]), sphi = std::sin(v[k.phi]);
-  const double cth = std::cos(v[k.theta]), sth = std::sin(v[k.theta]);
+  // Sines and cosines of the Euler angles from the matrix they came from (matrix_to_euler):
+  // theta = asin(-T02), phi = atan2(T12, T22).
+  double cphi, sphi, cth, sth;
+  const double t02 = f.Tl2b(0, 2), t12 = f.Tl2b(1, 2), t22 = f.Tl2b(2, 2);
+  const double h12 = std::sqrt(t12 * t12 + t22 * t22);
+  if (std::abs(t02) < 1.0 && h12 > 1e-6) {
+    sth = -t02;
+    cth = std::sqrt(1.0 - t02 * t02);
+    cphi = t22 / h12;
+    sphi = t12 / h12;
+  } else {
+    cphi = std::cos(v[k.phi]), sphi = std::sin(v[k.phi]);
+    cth = std::cos(v[k.theta]), sth = std::sin(v[k.theta]);
+  }
   v[k.thetadot] = f.pqr[1] * cphi - f.pqr[2] * sphi;
   if (cth != 0.0) {
     v[k.psidot] = (f.pqr[1] * sphi + f.pqr[2] * cphi) / cth;
@@ -126,17 +139,23 @@ void auxiliary(const Model& m, const Frames& f, State& s, Frames& out) {
   const double w2 = aero_uvw[2] * aero_uvw[2];
   const double mUW = u2 + w2, vt2 = mUW + v2, vt = std::sqrt(vt2);
   double alpha = 0.0, beta = 0.0, adot = 0.0, bdot = 0.0;
+  double ca = 1.0, sa = 0.0, cb = 1.0, sb = 0.0;  // of alpha and beta, from the components
   if (vt > 0.001) {
-    beta = std::atan2(aero_uvw[1], std::sqrt(mUW));
+    const double uw = std::sqrt(mUW);
+    beta = std::atan2(aero_uvw[1], uw);
+    cb = uw / vt;
+    sb = aero_uvw[1] / vt;
     if (mUW >= 1e-6) {
       alpha = std::atan2(aero_uvw[2], aero_uvw[0]);
+      ca = aero_uvw[0] / uw;
+      sa = aero_uvw[2] / uw;
       const double vtdot = aero_uvw.dot(uvw_dot) / vt;
       adot = (aero_uvw[0] * uvw_dot[2] - aero_uvw[2] * uvw_dot[0]) / mUW;
       bdot = (uvw_dot[1] * vt - aero_uvw[1] * vtdot) / (vt * std::sqrt(mUW));
     }
   }
-  const double ca = std::cos(alpha), sa = std::sin(alpha);
-  const double cb = std::cos(beta), sb = std::sin(beta);
+  out.cos_alpha = ca;
+  out.sin_alpha = sa;
   out.Tw2b << ca * cb, -ca * sb, -sa, sb, cb, 0.0, sa * cb, -sa * sb, ca;
   out.Tb2w = out.Tw2b.transpose();
   v[k.alpha] = alpha;
@@ -205,8 +224,7 @@ void mass_properties(const Model& m, State& s, Matrix3d& J) {
   Matrix3d J_tanks = Matrix3d::Zero();
   if (!m.propulsion.tanks.empty()) {
     ensure_propulsion_state(m, s);
-    propulsion_tank_mass(m, s, get3(v, k.cg_x, k.cg_y, k.cg_z), tank_weight, tank_moment,
-                         J_tanks);
+    propulsion_tank_mass(m, s, get3(v, k.cg_x, k.cg_y, k.cg_z), tank_weight, tank_moment, J_tanks);
   }
   weight += tank_weight;
   moment += tank_moment;
@@ -257,8 +275,7 @@ double sum_functions(const std::vector<Function>& fs, State& s) {
   return total;
 }
 
-Matrix3d stability_to_body(double alpha) {
-  const double ca = std::cos(alpha), sa = std::sin(alpha);
+Matrix3d stability_to_body(double ca, double sa) {
   Matrix3d Ts2b;
   Ts2b << ca, 0.0, -sa, 0.0, 1.0, 0.0, sa, 0.0, ca;
   return Ts2b;
@@ -267,10 +284,14 @@ Matrix3d stability_to_body(double alpha) {
 // Native force axes -> body frame (JSBSim's drag and lift are positive aft and up).
 Vector3d native_to_body(AeroAxes axes, const Vector3d& n, const Frames& f, const Matrix3d& Ts2b) {
   switch (axes) {
-    case AeroAxes::kBodyXYZ: return n;
-    case AeroAxes::kWind: return f.Tw2b * Vector3d(-n[0], n[1], -n[2]);
-    case AeroAxes::kBodyAxialNormal: return {-n[0], n[1], -n[2]};
-    case AeroAxes::kStability: return Ts2b * Vector3d(-n[0], n[1], -n[2]);
+    case AeroAxes::kBodyXYZ:
+      return n;
+    case AeroAxes::kWind:
+      return f.Tw2b * Vector3d(-n[0], n[1], -n[2]);
+    case AeroAxes::kBodyAxialNormal:
+      return {-n[0], n[1], -n[2]};
+    case AeroAxes::kStability:
+      return Ts2b * Vector3d(-n[0], n[1], -n[2]);
   }
   return n;
 }
@@ -282,8 +303,10 @@ void stall_flags(const Model& m, std::vector<double>& v) {
   if (amax != 0.0) v[k.stall_warn] = alpha > 0.85 * amax ? 10.0 * (alpha / amax - 0.85) : 0.0;
   const Aerodynamics& a = m.aero;
   if (a.hyst_max_rad != 0.0 && a.hyst_min_rad != 0.0) {
-    if (alpha > a.hyst_max_rad) v[k.stall_hyst] = 1.0;
-    else if (alpha < a.hyst_min_rad) v[k.stall_hyst] = 0.0;
+    if (alpha > a.hyst_max_rad)
+      v[k.stall_hyst] = 1.0;
+    else if (alpha < a.hyst_min_rad)
+      v[k.stall_hyst] = 0.0;
   }
 }
 
@@ -300,7 +323,7 @@ void aerodynamics(const Model& m, const Frames& f, State& s, Vector3d& F, Vector
   run_functions(a.functions, s);
   v[k.alpha_wing] = v[k.alpha] + v[k.iw_rad];
   stall_flags(m, v);
-  const Matrix3d Ts2b = stability_to_body(v[k.alpha]);
+  const Matrix3d Ts2b = stability_to_body(f.cos_alpha, f.sin_alpha);
   Vector3d native, native_cg;
   for (int i = 0; i < 3; ++i) {
     native[i] = sum_functions(a.force[i], s);
@@ -310,8 +333,10 @@ void aerodynamics(const Model& m, const Frames& f, State& s, Vector3d& F, Vector
   Vector3d Mn;
   for (int i = 0; i < 3; ++i) Mn[i] = sum_functions(a.moment[i], s);
   Vector3d Mmrc = Mn;
-  if (a.moment_axes == MomentAxes::kStability) Mmrc = Ts2b * Mn;
-  else if (a.moment_axes == MomentAxes::kWind) Mmrc = f.Tw2b * Mn;
+  if (a.moment_axes == MomentAxes::kStability)
+    Mmrc = Ts2b * Mn;
+  else if (a.moment_axes == MomentAxes::kWind)
+    Mmrc = f.Tw2b * Mn;
   Vector3d rp =
       structural_to_body(get3(v, k.rp_x, k.rp_y, k.rp_z), get3(v, k.cg_x, k.cg_y, k.cg_z));
   if (a.has_rp_shift) rp[0] += a.rp_shift.eval(v.data(), s.rng) * v[k.cbarw];  // aft shift [ft]

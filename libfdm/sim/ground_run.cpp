@@ -156,9 +156,9 @@ void register_friction(const Contact& g, const std::vector<double>& v, const Tou
 // (JSBSim's default ground callback: a flat ellipsoid-parallel terrain), ECEF.
 double terrain_height(const Model& m, const std::vector<double>& v, const Vector3d& r_ecef,
                       Vector3d& normal) {
-  const Geodetic geo = ecef_to_geodetic(r_ecef, m.planet);
-  const double cl = std::cos(geo.lat_rad);
-  normal = {cl * std::cos(geo.lon_rad), cl * std::sin(geo.lon_rad), std::sin(geo.lat_rad)};
+  const Geodetic geo = ecef_to_geodetic_no_angles(r_ecef, m.planet);
+  const double cl = geo.cos_lat;
+  normal = {cl * geo.cos_lon, cl * geo.sin_lon, geo.sin_lat};
   return geo.h_ft - v[m.s.terrain_elev];
 }
 

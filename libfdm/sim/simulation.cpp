@@ -1,7 +1,5 @@
 #include "libfdm/sim/simulation.h"
 
-#include "libfdm/sim/propulsion_run.h"
-
 #include <cmath>
 
 #include "libfdm/model/airspeed.h"
@@ -12,6 +10,7 @@
 #include "libfdm/sim/ground_run.h"
 #include "libfdm/sim/load.h"
 #include "libfdm/sim/propagate.h"
+#include "libfdm/sim/propulsion_run.h"
 #include "libfdm/sim/winds.h"
 
 namespace sortie {
@@ -66,7 +65,9 @@ void apply_initial_conditions(const Model& m, const InitialConditions& ic, State
   s.v[m.s.terrain_elev] = ic.terrain_elevation_ft;
   Geodetic start = ecef_to_geodetic(ic.r_ecef_ft, m.planet);
   start.h_ft = 0.0;
-  s.start = {start.lon_rad, start.lat_rad, geodetic_to_ecef(start, m.planet)};
+  const Eigen::Vector3d r_start = geodetic_to_ecef(start, m.planet);
+  s.start = {start.lon_rad, start.lat_rad, r_start, start.cos_lat,
+             ned_to_ecef(r_start, m.planet).transpose()};
 }
 
 Element read_root(const fs::path& file, const char* expected) {
@@ -163,6 +164,10 @@ Simulation Simulation::load(const RunOptions& o) {
     auto id = m.props.find(name);
     if (!id) throw LoadError({}, "--property: unknown property \"" + name + "\"");
     sim.write_property(*id, value);  // ic/* set the initial conditions, as in JSBSim
+  }
+  if (o.run_seed) {
+    s.rng = RngStream{*o.run_seed, 0};
+    s.stream_run = *o.run_seed;
   }
   sim.end_time_ = o.end_time ? *o.end_time : (sim.script_ ? sim.script_->end_time : 0.0);
   const fs::path out_dir = o.output_dir.empty() ? o.root : o.output_dir;

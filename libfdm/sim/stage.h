@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <vector>
 
+#include "libfdm/model/geodesy.h"
 #include "libfdm/model/properties.h"
 
 namespace sortie {
@@ -20,6 +21,8 @@ enum class Discrete {
 struct Frames {
   Eigen::Matrix3d Ti2b, Tb2i, Tec2i, Ti2ec, Tl2ec, Tec2l, Tl2b, Tb2l, Tec2b, Tb2ec, Tw2b, Tb2w;
   Eigen::Vector3d r_ecef, uvw, pqr, omega;
+  Geodetic geo;                             // of r_ecef
+  double cos_alpha = 1.0, sin_alpha = 0.0;  // of aero/alpha-rad (set by the auxiliary stage)
 };
 
 inline void set3(std::vector<double>& v, PropId a, PropId b, PropId c, const Eigen::Vector3d& x) {

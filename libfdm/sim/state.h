@@ -41,6 +41,8 @@ struct StartPoint {
   double lon_rad = 0.0;
   double lat_geod_rad = 0.0;
   Eigen::Vector3d r_ecef_ft = Eigen::Vector3d::Zero();  // at zero height above the ellipsoid
+  double cos_lat = 1.0;                                 // cos(lat_geod_rad)
+  Eigen::Matrix3d Tec2l = Eigen::Matrix3d::Identity();  // ECEF -> NED at the start
 };
 
 struct State {
@@ -53,6 +55,10 @@ struct State {
   long frame = 0;
   bool integration_suspended = false;
   RngStream rng;
+  // The run the named streams (turbulence, sensor noise) are keyed with, beside their seed
+  // property: 0 outside a campaign, run_seed(campaign seed, run index) inside one, so that each
+  // run draws its own noise whatever simulation/randomseed says.
+  std::uint64_t stream_run = 0;
   StartPoint start;
   CvodeScratch cvode;  // solver memory for integrator 11 (not copied)
   // The subsystems' own run state (filter and actuator states, engine spool, gear, turbulence).

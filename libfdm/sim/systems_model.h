@@ -93,6 +93,7 @@ struct FcsComponent {
   bool delay_is_time = false;
   int delay = 0;
   std::uint32_t xs = 0;  // offset of this component's run state in SystemsState::x
+  std::uint32_t nx = 0;  // its size (fcs_state_size of kind), set with xs
 
   // Parameters; which ones are used depends on kind.
   double bias = 0.0;
@@ -175,6 +176,7 @@ struct SystemsState {
   std::vector<int> exec_count;    // per channel: JSBSim's ExecFrameCountSinceLastRun
   std::vector<RngStream> rng;     // per noisy sensor
   std::vector<double> seed_seen;  // per sensor: the randomseed property value last keyed
+  std::uint64_t keyed_run = 0;    // State::stream_run the sensor streams were keyed with
 };
 
 }  // namespace sortie

@@ -42,39 +42,48 @@ void find_engine_controls(Model& m) {
   }
 }
 
+RngStream sensor_stream(double seed, std::uint64_t run, const std::string& name) {
+  return RngStream{stream_key(static_cast<std::uint64_t>(static_cast<long long>(seed)), run, name),
+                   0};
+}
+
 // A sensor's randomseed property was written: the sensor draws from its own new stream.
 void rekey_sensor(const FcsComponent& c, const double* v, SystemsState& ss) {
   const double seed = v[c.random_seed];
   if (seed == ss.seed_seen[c.rng]) return;
   ss.seed_seen[c.rng] = seed;
-  ss.rng[c.rng] =
-      RngStream{stream_key(static_cast<std::uint64_t>(static_cast<long long>(seed)), 0, c.name), 0};
+  ss.rng[c.rng] = sensor_stream(seed, ss.keyed_run, c.name);
 }
 
-void run_one(const Model& m, const FcsComponent& c, State& s, Discrete mode) {
+// A campaign set State::stream_run for a new run: every sensor restarts its stream for it.
+void rekey_run(const SystemsModel& sm, State& s) {
   SystemsState& ss = s.systems;
-  FcsFrame f;
-  f.v = s.v.data();
-  f.mode = mode;
-  f.sm = &m.systems;
-  f.m = &m;
-  f.st = &s;
+  ss.keyed_run = s.stream_run;
+  for (const auto& c : sm.components)
+    if (c.random_seed != kNoProp) {
+      ss.seed_seen[c.rng] = s.v[c.random_seed];
+      ss.rng[c.rng] = sensor_stream(s.v[c.random_seed], s.stream_run, c.name);
+    }
+}
+
+// `f` carries the fields common to all components of this evaluation; the component's own
+// state pointers and stream are set here.
+void run_one(const FcsComponent& c, State& s, Discrete mode, FcsFrame& f) {
+  SystemsState& ss = s.systems;
   f.rng = &s.rng;
-  const std::uint32_t n = fcs_state_size(c.kind);
-  double scratch[8];
+  const std::uint32_t n = c.nx;
   f.x = ss.x.data() + c.xs;
   f.buf = f.x + n;
-  RngStream rng_copy;
   if (n != 0 && c.kind >= FcsKind::kSensor && c.kind <= FcsKind::kMagnetometer) {
     if (mode != Discrete::kHold) rekey_sensor(c, f.v, ss);
     f.rng = &ss.rng[c.rng];
   }
-  if (mode == Discrete::kHold) {
-    std::copy(f.x, f.x + n, scratch);
-    f.x = scratch;
-    rng_copy = *f.rng;
-    f.rng = &rng_copy;
-  }
+  if (mode != Discrete::kHold) return run_component(c, f);
+  double scratch[8];
+  std::copy(f.x, f.x + n, scratch);
+  f.x = scratch;
+  RngStream rng_copy = *f.rng;
+  f.rng = &rng_copy;
   run_component(c, f);
 }
 
@@ -87,6 +96,13 @@ void run_systems(const Model& m, State& s, Discrete mode) {
   const double dt = s.integration_suspended ? 0.0 : s.dt;
   const bool trim = mode == Discrete::kSteady;
   engine_positions(sm, v);
+  if (ss.keyed_run != s.stream_run && mode != Discrete::kHold) rekey_run(sm, s);
+  FcsFrame f;
+  f.v = v;
+  f.mode = mode;
+  f.sm = &sm;
+  f.m = &m;
+  f.st = &s;
   for (std::size_t i = 0; i < sm.channels.size(); ++i) {
     const FcsChannel& ch = sm.channels[i];
     if (ch.execute != kNoProp && v[ch.execute] == 0.0) continue;
@@ -98,7 +114,7 @@ void run_systems(const Model& m, State& s, Discrete mode) {
     if (!trim && count < ch.rate) continue;
     if (sm.channel_dt != kNoProp) v[sm.channel_dt] = dt * ch.rate;
     for (std::uint32_t k = ch.first; k < ch.first + ch.count; ++k)
-      run_one(m, sm.components[k], s, mode);
+      run_one(sm.components[k], s, mode, f);
   }
   if (sm.channel_dt != kNoProp) v[sm.channel_dt] = dt;
 }
@@ -112,7 +128,8 @@ void init_systems(Model& m, State& s) {
     if (c.delay_is_time && c.delay_time > 0.0)
       c.delay = c.dt > 0.0 ? static_cast<int>(static_cast<unsigned>(c.delay_time / c.dt)) : 0;
     c.xs = size;
-    size += fcs_state_size(c.kind) + (c.delay > 0 ? 1 + static_cast<std::uint32_t>(c.delay) : 0);
+    c.nx = fcs_state_size(c.kind);
+    size += c.nx + (c.delay > 0 ? 1 + static_cast<std::uint32_t>(c.delay) : 0);
   }
   sm.state_size = size;
   SystemsState& ss = s.systems;
@@ -125,8 +142,7 @@ void init_systems(Model& m, State& s) {
     if (c.random_seed == kNoProp) continue;
     s.v[c.random_seed] = seed;
     ss.seed_seen[c.rng] = seed;
-    ss.rng[c.rng] = RngStream{
-        stream_key(static_cast<std::uint64_t>(static_cast<long long>(seed)), 0, c.name), 0};
+    ss.rng[c.rng] = sensor_stream(seed, ss.keyed_run, c.name);
   }
   reset_systems(m, s);
   // A switch with a delay starts its buffer at a numeric default (FGSwitch's constructor).

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 // Winds, gusts and turbulence: the compiled part (WindsModel, in Model) and what they change
 // during a run (WindsState, in State). Their properties are core slots (slots.h), always
 // defined, as JSBSim's FGWinds always binds them; the property values are part of the state
@@ -31,6 +32,7 @@ struct WindsState {
   bool own_seed = false;
   bool keyed = false;
   double keyed_seed = 0.0;
+  std::uint64_t keyed_run = 0;  // State::stream_run the stream was keyed with
 };
 
 }  // namespace sortie

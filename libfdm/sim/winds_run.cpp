@@ -49,13 +49,14 @@ std::uint64_t seed_bits(double seed) {
 
 // The turbulence stream follows the seed in effect: atmosphere/randomseed once it has been
 // written (JSBSim then gives the winds their own generator), simulation/randomseed before.
-void key_stream(const CoreSlots& k, std::vector<double>& v, WindsState& w) {
+void key_stream(const CoreSlots& k, std::vector<double>& v, WindsState& w, std::uint64_t run) {
   if (v[k.atm_randomseed] != w.seed_shown) w.own_seed = true;
   const double seed = w.own_seed ? v[k.atm_randomseed] : v[k.sim_randomseed];
-  if (!w.keyed || seed != w.keyed_seed) {
-    w.rng = RngStream{stream_key(seed_bits(seed), 0, "atmosphere/turbulence"), 0};
+  if (!w.keyed || seed != w.keyed_seed || run != w.keyed_run) {
+    w.rng = RngStream{stream_key(seed_bits(seed), run, "atmosphere/turbulence"), 0};
     w.keyed = true;
     w.keyed_seed = seed;
+    w.keyed_run = run;
   }
   v[k.atm_randomseed] = w.seed_shown = seed;
 }
@@ -201,7 +202,7 @@ void run_winds(const Model& m, const Frames& f, State& s, Discrete mode) {
   auto& v = s.v;
   WindsState& w = s.winds;
   apply_wind_setters(k, v, w);
-  key_stream(k, v, w);
+  key_stream(k, v, w, s.stream_run);
   if (mode == Discrete::kAdvance) {
     const double dt = s.integration_suspended ? 0.0 : s.dt;
     turbulence(k, f, s, dt);
