@@ -46,6 +46,20 @@ void add_lateral(TrimSpec& s, bool free_phi, bool free_beta) {
   s.targets.push_back({"rdot", 0.0, 1e-6});
 }
 
+// JSBSim's tGround: the aircraft resting on its gear, found by its height, pitch and roll
+// (FGTrim pairs wdot/altitude, qdot/theta, pdot/phi); the ground friction holds the rest.
+void add_ground(const Model& m, const State& base, TrimSpec& s) {
+  if (m.ground.contacts.empty())
+    throw std::invalid_argument("trim: the ground trim needs ground contacts");
+  const double h = base.v[m.s.h_sl];
+  s.variables.push_back({"altitude", h - 20.0, h + 20.0, {}});
+  s.variables.push_back({"theta", -20.0 * kDeg, 20.0 * kDeg, {}});
+  s.variables.push_back({"phi", -20.0 * kDeg, 20.0 * kDeg, {}});
+  s.targets.push_back({"wdot", 0.0, 1e-5});
+  s.targets.push_back({"qdot", 0.0, 1e-6});
+  s.targets.push_back({"pdot", 0.0, 1e-6});
+}
+
 }  // namespace
 
 TrimSpec preset(const Model& m, const State& base, const std::string& mode, double target_nlf) {
@@ -69,8 +83,7 @@ TrimSpec preset(const Model& m, const State& base, const std::string& mode, doub
     s.phi = std::acos(1.0 / target_nlf);
     s.psidot = vt > 0.0 ? g * std::tan(*s.phi) / vt : 0.0;
   } else if (mode == "ground") {
-    throw std::invalid_argument(
-        "trim: the ground trim needs ground reactions (gear), not built yet");
+    add_ground(m, base, s);
   } else {
     throw std::invalid_argument("trim: unknown mode \"" + mode +
                                 "\" (longitudinal, full, pullup, turn, ground)");

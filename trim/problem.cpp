@@ -31,13 +31,13 @@ PropId find_property(const Model& m, const std::string& name, bool writable) {
 }
 
 int op_index(const std::string& name) {
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < 5; ++i)
     if (name == kOpVariables[i]) return i;
   return -1;
 }
 
 double* op_field(OperatingPoint& op, int i) {
-  double* f[4] = {&op.alpha, &op.beta, &op.phi, &op.theta};
+  double* f[5] = {&op.alpha, &op.beta, &op.phi, &op.theta, &op.h_sl_ft};
   return f[i];
 }
 

@@ -11,7 +11,7 @@ namespace sortie::trim::detail {
 
 struct VarSlot {
   std::string name;
-  int op = -1;  // 0 alpha, 1 beta, 2 phi, 3 theta; -1: a property
+  int op = -1;  // 0 alpha, 1 beta, 2 phi, 3 theta, 4 altitude; -1: a property
   PropId prop = kNoProp;
   double lo = 0.0, hi = 1.0;
   double initial = 0.0;  // unscaled

@@ -35,8 +35,9 @@ OperatingPoint operating_point_of(const Model& m, const State& s);
 // Write the EOM state (position, attitude, velocity, rates) for this point into s.x.
 void apply_operating_point(const Model& m, const OperatingPoint& op, State& s);
 
-// Names the operating point exposes as variables (angles in radians).
-inline constexpr const char* kOpVariables[] = {"alpha", "beta", "phi", "theta"};
+// Names the operating point exposes as variables (angles in radians, altitude: geodetic
+// height above sea level [ft]).
+inline constexpr const char* kOpVariables[] = {"alpha", "beta", "phi", "theta", "altitude"};
 
 struct Variable {
   std::string name;  // "alpha", "beta", "phi", "theta" or a writable property
@@ -72,8 +73,9 @@ struct TrimSpec {
   bool polish = true;          // Gauss-Newton steps after the optimiser
 };
 
-// JSBSim's trim modes on this specification (longitudinal, full, pullup, turn; ground needs
-// the gear of issue 3 and throws). target_nlf: JSBSim's <targetNlf> for pullup and turn.
+// JSBSim's trim modes on this specification (longitudinal, full, ground, pullup, turn).
+// target_nlf: JSBSim's <targetNlf> for pullup and turn. ground: the aircraft at rest on its
+// gear (altitude, theta and phi free; w/q/p-dot zero; friction holds u/v/r).
 // Throws std::invalid_argument for an unknown mode or missing controls.
 TrimSpec preset(const Model& m, const State& base, const std::string& mode,
                 double target_nlf = 1.0);

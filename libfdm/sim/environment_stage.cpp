@@ -59,6 +59,13 @@ void run_atmosphere(const Model& m, State& s) {
   s.vapor_mass_fraction = a.vapor_mass_fraction;
 }
 
+void reset_atmosphere(const Model& m, State& s) {
+  s.v[m.s.delta_T] = 0.0;
+  s.v[m.s.sl_graded_delta_T] = 0.0;
+  s.v[m.s.P_sl_psf] = atmo::kStdSlPressurePsf;
+  s.atmosphere = make_atmosphere_config();
+}
+
 void publish_airspeeds(double mach, double p_psf, double t_r, double qbar, const CoreSlots& k,
                        std::vector<double>& v) {
   const AirData d = air_data(mach, qbar, p_psf, t_r);

@@ -9,6 +9,9 @@
 namespace sortie {
 
 void run_atmosphere(const Model& m, State& s);
+// JSBSim's FGStandardAtmosphere::InitModel on a reset: temperature bias, graded delta-T and
+// sea-level pressure back to the standard day.
+void reset_atmosphere(const Model& m, State& s);
 // Calibrated/equivalent airspeeds, total pressure and temperature from Mach and qbar.
 void publish_airspeeds(double mach, double p_psf, double t_r, double qbar, const CoreSlots& k,
                        std::vector<double>& v);

@@ -7,6 +7,7 @@
 #include "libfdm/model/airspeed.h"
 #include "libfdm/model/geodesy.h"
 #include "libfdm/sim/dynamics.h"
+#include "libfdm/sim/environment_stage.h"
 #include "libfdm/sim/fcs_run.h"
 #include "libfdm/sim/frames.h"
 #include "libfdm/sim/ground_run.h"
@@ -197,11 +198,22 @@ void Simulation::run_ic() {
   state_.integration_suspended = false;
 }
 
+State Simulation::initial_condition_state() const {
+  State s = state_;
+  apply_initial_conditions(*model_, ic_, s);
+  const bool suspended = s.integration_suspended;
+  s.integration_suspended = true;
+  evaluate(*model_, s, Discrete::kHold);
+  s.integration_suspended = suspended;
+  return s;
+}
+
 void Simulation::reset(int mode) {
   reset_ground(*model_, state_);  // JSBSim re-initializes its models before the script
   if (mode & 1)
     for (auto& w : writers_) w.start_new_file();
   reset_winds(*model_, state_);
+  reset_atmosphere(*model_, state_);
   reset_systems(*model_, state_);
   reset_propulsion(*model_, state_);
   if (script_) {

@@ -61,6 +61,10 @@ class Simulation {
   std::function<std::string(Simulation&, int mode, double target_nlf)> on_trim;
   std::function<void(Simulation&, int mode)> on_linearize;
   const InitialConditions& initial_conditions() const { return ic_; }
+  // The current state moved back to the initial conditions (position, attitude, velocity,
+  // rates, winds) and evaluated without advancing anything: where JSBSim's trim starts, since
+  // FGTrim works on a copy of the executive's initial condition, not on the current state.
+  State initial_condition_state() const;
 
   // Reset-and-rerun (campaigns): everything a run changes, taken after load() and restored
   // before each run; outputs are left alone (load with outputs = false).

@@ -49,11 +49,15 @@ constexpr double kAll = 1e300;
 TEST(JsbsimScripts, C1721) { check_script({"c1721", {"reference.csv"}, kAll}); }
 // Known failing, see the issue-3 note: p-rad_sec 0.0069 vs 0.0009 allowed at t = 80.5 s.
 TEST(JsbsimScripts, DISABLED_C1723) { check_script({"c1723", {"reference.csv"}, 90.0}); }
-// Known failing, see the issue-3 note: do_simple_trim ends at the throttle bound (udot -1.4).
+// Known failing: the trims now match JSBSim's (tests/acceptance/test_trim_jsbsim_parity.cpp)
+// and every column but one passes; p-rad_sec 0.0037 vs 0.0032 allowed at t = 5.3 s, just after
+// the heading hold engages (run 0; 0.0040 vs 0.0033 at 5.19 s after the first reset).
 TEST(JsbsimScripts, DISABLED_C172Cruise8KWithResets) {
   check_script({"c172_cruise_8K", {"reference.csv", "reference_0.csv", "reference_1.csv"}, kAll});
 }
-// Known failing, see the issue-3 note: the 737 trim leaves the engines at 0.62 throttle, JSBSim 0.93.
+// Known failing: since the trim starts from the initial conditions only the lateral noise is
+// left: v-fps 0.0043 vs 0.00048 allowed at t = 9.2 s, beta-deg 3.2e-4 vs 3.7e-5 (JSBSim's own
+// values are 1e-3-level drift of a wings-level trim).
 TEST(JsbsimScripts, DISABLED_B737Cruise) {
   check_script({"737_cruise", {"reference.csv", "737_cruise_output.csv"}, kAll});
 }
