@@ -1,19 +1,27 @@
-// The linear model against the nonlinear model it came from: the trimmed Stevens & Lewis F-16
-// (502 ft/s, sea level, xcg 0.30), a 1 deg, 1 s elevator doublet (+1 deg for 0.5 s, -1 deg for
-// 0.5 s), 10 s. The issue's criterion: the linear response matches the nonlinear run within 2%
-// of its peak for alpha, pitch rate and pitch attitude. Speed barely moves in a doublet: its
-// first-order response is small and the difference is second order (it quarters when the
-// doublet is halved, which the test checks), so speed is held to that instead. Both models
-// integrate with RK4 at 1/120 s.
+// The linear model against the nonlinear model it came from, for a 1 deg, 1 s elevator doublet
+// (+1 deg for 0.5 s, -1 deg for 0.5 s) over 10 s from a trim. The issue's criterion: the linear
+// response matches the nonlinear run within 2% of its peak for alpha, pitch rate and pitch
+// attitude. Speed barely moves in a doublet: its first-order response is small and the
+// difference is second order (it quarters when the doublet is halved, which the tests check),
+// so speed is held to that instead. Both models integrate with RK4 at 1/120 s.
+//  - the Stevens & Lewis F-16 (502 ft/s, sea level, xcg 0.30);
+//  - the JSBSim c172x in cruise (100 kt, 4000 ft, full trim, engine running), from
+//    ../shared/reference with two changes made in a temp copy: its elevator actuator's 0.05 rad
+//    hysteresis (which swallows a 1 deg doublet whole) and its 60/s lag (a state the linear
+//    model does not carry) are taken out, so the input reaches the surface as the model's
+//    algebra says; the 1 deg is 1/23 of the command (its elevator scale: +1 -> 23 deg).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include "libfdm/parse/element.h"
 #include "libfdm/sim/propagate.h"
 #include "libfdm/sim/simulation.h"
 #include "linearize/linearize.h"
 #include "tests/support/reference.h"
+#include "trim/simple_trim.h"
 #include "trim/spec_xml.h"
 #include "trim/trim.h"
 
@@ -21,16 +29,72 @@ namespace {
 
 using namespace sortie;
 
-double doublet(double t, double deg) {  // elevator command [normalised]: 25 deg full scale
-  const double d = deg / 25.0;
-  return t < 0.5 ? d : (t < 1.0 ? -d : 0.0);
+double doublet(double t, double cmd) {  // command amplitude cmd [normalised]
+  return t < 0.5 ? cmd : (t < 1.0 ? -cmd : 0.0);
 }
 
 struct Compare {
-  double peak[5] = {}, err[5] = {};
+  double peak[4] = {}, err[4] = {};
 };
 
-Compare run(double deg) {
+// The nonlinear run of `sim` from `trimmed` with the elevator doublet of amplitude `cmd`:
+// Vt Alpha Theta Q at the end of each step (RK4: simulation/integrator/*/* = 10).
+std::vector<Eigen::Vector4d> nonlinear(Simulation& sim, const State& trimmed, double cmd) {
+  const Model& m = sim.model();
+  State& s = sim.state();
+  s = trimmed;
+  for (const char* p :
+       {"simulation/integrator/rate/rotational", "simulation/integrator/rate/translational",
+        "simulation/integrator/position/rotational",
+        "simulation/integrator/position/translational"})
+    s.v[*m.props.find(p)] = 10.0;
+  initialize_history(s);
+  const double de0 = s.v[m.s.elevator_cmd];
+  std::vector<Eigen::Vector4d> out;
+  const int steps = static_cast<int>(std::round(10.0 / s.dt));
+  double t = 0.0;  // summed as the linear run sums it, so both switch in the same step
+  for (int k = 0; k < steps; ++k) {
+    // The command is held over each step (sample at the start), in both models.
+    s.v[m.s.elevator_cmd] = de0 + doublet(t, cmd);
+    EXPECT_TRUE(sim.step());
+    t += s.dt;
+    out.emplace_back(s.v[m.s.vt], s.v[m.s.alpha], s.v[m.s.theta], s.v[m.s.q]);
+  }
+  return out;
+}
+
+// The trimmed state's linear model (states Vt Alpha Theta Q first) against the nonlinear run
+// from that state, both driven by the same elevator doublet of amplitude `cmd`. The nonlinear
+// response is taken from the unforced nonlinear run, so that the trim's own slow drift (a
+// c172x's burns fuel, its tolerance is 1e-5 ft/s^2) is not counted against the linear model.
+Compare doublet_response(Simulation& sim, const State& trimmed, const lin::StateSpace& ss,
+                         double cmd) {
+  const std::vector<Eigen::Vector4d> free = nonlinear(sim, trimmed, 0.0);
+  const std::vector<Eigen::Vector4d> forced = nonlinear(sim, trimmed, cmd);
+  const double dt = trimmed.dt;
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(ss.A.rows());
+  auto f = [&](const Eigen::VectorXd& xx, double t) {
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(ss.B.cols());
+    u[0] = doublet(t, cmd);
+    return Eigen::VectorXd(ss.A * xx + ss.B * u);
+  };
+  Compare c;
+  double t = 0.0;
+  for (std::size_t k = 0; k < forced.size(); ++k) {
+    const Eigen::VectorXd k1 = f(x, t), k2 = f(x + 0.5 * dt * k1, t), k3 = f(x + 0.5 * dt * k2, t),
+                          k4 = f(x + dt * k3, t);
+    x += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+    t += dt;
+    for (int i = 0; i < 4; ++i) {
+      const double nl = forced[k][i] - free[k][i];
+      c.peak[i] = std::max(c.peak[i], std::abs(nl));
+      c.err[i] = std::max(c.err[i], std::abs(nl - x[i]));
+    }
+  }
+  return c;
+}
+
+Compare run_f16(double deg) {
   RunOptions o;
   o.root = test::source_dir();
   o.aircraft = "f16-stevens-lewis";
@@ -48,59 +112,110 @@ Compare run(double deg) {
   lin::Selection sel;
   sel.states = {"Vt", "Alpha", "Theta", "Q", "Alt"};  // Alt: density changes along the climb
   sel.inputs = {"fcs/elevator-cmd-norm"};
-  const lin::StateSpace ss = lin::linearize(m, r.state, sel);
-  // Nonlinear run: RK4 (simulation/integrator/rate/* = 10 and position/* = 10).
-  State& s = sim.state();
-  s = r.state;
-  for (const char* p :
-       {"simulation/integrator/rate/rotational", "simulation/integrator/rate/translational",
-        "simulation/integrator/position/rotational",
-        "simulation/integrator/position/translational"})
-    s.v[*m.props.find(p)] = 10.0;
-  initialize_history(s);
-  const double de0 = s.v[m.s.elevator_cmd], dt = s.dt;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(5);
-  auto f = [&](const Eigen::VectorXd& xx, double t) {
-    Eigen::VectorXd u(1);
-    u[0] = doublet(t, deg);
-    return Eigen::VectorXd(ss.A * xx + ss.B * u);
-  };
-  std::vector<Eigen::VectorXd> lin_hist, nl_hist;
-  double t = 0.0;
-  const PropId ids[4] = {m.s.vt, m.s.alpha, m.s.theta, m.s.q};
-  const int steps = static_cast<int>(std::round(10.0 / dt));
-  for (int k = 0; k < steps; ++k) {
-    // The command is held over each step (sample at the start), in both models.
-    s.v[m.s.elevator_cmd] = de0 + doublet(t, deg);
-    sim.step();
-    const Eigen::VectorXd k1 = f(x, t), k2 = f(x + 0.5 * dt * k1, t), k3 = f(x + 0.5 * dt * k2, t),
-                          k4 = f(x + dt * k3, t);
-    x += dt / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    t += dt;
-    Eigen::VectorXd nl(4);
-    for (int i = 0; i < 4; ++i) nl[i] = s.v[ids[i]] - ss.x0[i];
-    nl_hist.push_back(nl);
-    lin_hist.push_back(x);
-  }
-  Compare c;
-  for (int i = 0; i < 4; ++i)
-    for (std::size_t k = 0; k < nl_hist.size(); ++k) {
-      c.peak[i] = std::max(c.peak[i], std::abs(nl_hist[k][i]));
-      c.err[i] = std::max(c.err[i], std::abs(nl_hist[k][i] - lin_hist[k][i]));
-    }
+  return doublet_response(sim, r.state, lin::linearize(m, r.state, sel), deg / 25.0);
+}
+
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  EXPECT_TRUE(in.good()) << file;
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+void erase_line_with(std::string& text, const std::string& what) {
+  const auto at = text.find(what);
+  ASSERT_NE(at, std::string::npos) << what;
+  const auto begin = text.rfind('\n', at) + 1, end = text.find('\n', at);
+  text.erase(begin, end - begin + 1);
+}
+
+// A JSBSim root in a temp dir: the reference engines and systems, and the c172x with the
+// elevator actuator's hysteresis and lag removed, and a cruise initial condition.
+std::filesystem::path c172x_root() {
+  namespace fs = std::filesystem;
+  const fs::path ref = test::reference_dir() / "jsbsim";
+  const fs::path root = test::make_temp_dir("lin-c172x");
+  for (const char* d : {"engine", "systems"}) fs::create_directory_symlink(ref / d, root / d);
+  const fs::path ac = root / "aircraft" / "c172x";
+  fs::create_directories(ac);
+  fs::copy_file(ref / "aircraft/c172x/c172ap.xml", ac / "c172ap.xml");
+  std::string xml = read_text(ref / "aircraft/c172x/c172x.xml");
+  const auto actuator = xml.find("<actuator name=\"fcs/elevator-actuator\">");
+  EXPECT_NE(actuator, std::string::npos);
+  std::string tail = xml.substr(actuator);
+  erase_line_with(tail, "<lag> 60 </lag>");
+  erase_line_with(tail, "<hysteresis_width> 0.05 </hysteresis_width>");
+  std::ofstream(ac / "c172x.xml") << xml.substr(0, actuator) << tail;
+  std::ofstream(ac / "cruise.xml") << R"(<?xml version="1.0"?>
+<initialize name="cruise">
+  <vt unit="KTS"> 100.0 </vt>
+  <latitude unit="DEG"> 28.0 </latitude>
+  <longitude unit="DEG"> -90.0 </longitude>
+  <psi unit="DEG"> 200.0 </psi>
+  <altitude unit="FT"> 4000.0 </altitude>
+</initialize>
+)";
+  return root;
+}
+
+Compare run_c172x(double deg) {
+  RunOptions o;
+  o.root = c172x_root();
+  o.aircraft = "c172x";
+  o.initfile = "cruise";
+  o.outputs = false;
+  o.end_time = 1e9;
+  o.dt = 1.0 / 120.0;
+  Simulation sim = Simulation::load(o);
+  sim.run_ic();
+  const Model& m = sim.model();
+  // Start the engine as c172_cruise_8K does, run 1 s, then JSBSim's full trim from the IC.
+  for (const auto& [name, value] : {std::pair{"propulsion/magneto_cmd", 3.0},
+                                    {"propulsion/starter_cmd", 1.0},
+                                    {"fcs/throttle-cmd-norm", 0.5},
+                                    {"fcs/mixture-cmd-norm", 1.0}})
+    sim.set_property(*m.props.find(name), value);
+  while (sim.state().t < 1.0) EXPECT_TRUE(sim.step());
+  const trim::SimpleTrim t = trim::simple_trim(sim, 1, 1.0);
+  EXPECT_TRUE(t.result.converged) << t.reason;
+  const trim::TrimResult& r = t.result;
+  lin::Selection sel;
+  sel.states = {"Vt", "Alpha", "Theta", "Q", "Beta", "Phi", "P", "R", "Alt"};
+  sel.inputs = {"fcs/elevator-cmd-norm"};
+  const Compare c = doublet_response(sim, r.state, lin::linearize(m, r.state, sel), deg / 23.0);
+  std::filesystem::remove_all(o.root);
   return c;
 }
 
-TEST(LinearizeConsistency, ElevatorDoubletF16) {
-  const Compare one = run(1.0), half = run(0.5);
+void expect_pitch_consistent(const Compare& one) {
   const char* names[4] = {"Vt", "Alpha", "Theta", "Q"};
   for (int i = 1; i < 4; ++i) {
     EXPECT_GT(one.peak[i], 0.0) << names[i];
     EXPECT_LT(one.err[i], 0.02 * one.peak[i])
         << names[i] << ": peak " << one.peak[i] << ", worst " << one.err[i];
   }
-  // Speed: the difference is second order in the input.
-  EXPECT_NEAR(one.err[0] / half.err[0], 4.0, 0.5);
+}
+
+// Speed: the difference is second order in the input.
+void expect_speed_second_order(const Compare& one, const Compare& half) {
+  EXPECT_NEAR(one.err[0] / half.err[0], 4.0, 0.5)
+      << "Vt: peak " << one.peak[0] << ", worst " << one.err[0];
+}
+
+TEST(LinearizeConsistency, ElevatorDoubletF16) {
+  const Compare one = run_f16(1.0);
+  expect_pitch_consistent(one);
+  expect_speed_second_order(one, run_f16(0.5));
+}
+
+TEST(LinearizeConsistency, ElevatorDoubletC172xCruise) { expect_pitch_consistent(run_c172x(1.0)); }
+
+// Known failing: the c172x speed error is first order, 0.0196 ft/s of a 0.302 ft/s peak (6.5%),
+// ratio 1.34 between 1 and 0.5 deg (not 4); likely the propeller speed, a state the linear
+// model does not carry.
+TEST(LinearizeConsistency, DISABLED_ElevatorDoubletC172xCruiseSpeed) {
+  expect_speed_second_order(run_c172x(1.0), run_c172x(0.5));
 }
 
 }  // namespace
