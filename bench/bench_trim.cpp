@@ -1,7 +1,8 @@
 // Median time per trim point and per linearization over an envelope sweep of the bundled
 // Stevens & Lewis F-16 (level flight, speed x altitude, each point warm-started from the
-// previous one), and the same points cold-started. c172x and 737 sweeps join when their
-// engines land (issue 3). Run: build/bench/bench_trim [points_per_axis]
+// previous one), and the same points cold-started; then the JSBSim c172x in cruise (from
+// ../shared/reference: c172_cruise_8K's engine start, JSBSim's full trim preset, speed x
+// altitude, warm-started as `sortie trim --sweep` does). Run: build/bench/bench_trim [n]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include "libfdm/parse/element.h"
 #include "libfdm/sim/simulation.h"
 #include "linearize/linearize.h"
+#include "trim/simple_trim.h"
 #include "trim/spec_xml.h"
 #include "trim/trim.h"
 
@@ -21,6 +23,57 @@ static double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
+}
+
+// The c172x of c172_cruise_8K at its trim event (engine running), moved back to the initial
+// conditions as do_simple_trim does; every sweep point starts from it.
+static int c172x_sweep(int n) {
+  RunOptions o;
+  o.root = std::filesystem::path(SORTIE_REFERENCE_DIR) / "jsbsim";
+  o.script = "scripts/c172_cruise_8K.xml";
+  o.outputs = false;
+  Simulation sim = Simulation::load(o);
+  bool at_trim = false;
+  sim.on_trim = [&](Simulation&, int, double) {
+    at_trim = true;
+    return std::string();
+  };
+  sim.run_ic();
+  while (!at_trim && sim.step()) {
+  }
+  const State base = sim.initial_condition_state();
+  const trim::TrimSpec spec = trim::preset(sim.model(), base, "full");
+  std::vector<double> trim_t, lin_t, evals;
+  int failed = 0;
+  std::vector<std::pair<std::string, double>> warm;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      trim::TrimSpec s = spec;
+      s.h_sl_ft = 1000.0 + 7000.0 * i / std::max(1, n - 1);
+      s.vt_fps = 140.0 + 80.0 * j / std::max(1, n - 1);  // 83..130 kt
+      for (auto& v : s.variables)
+        for (const auto& [name, x] : warm)
+          if (name == v.name) v.initial = x;
+      const trim::TrimResult r = trim::solve(sim.model(), base, s);
+      trim_t.push_back(r.seconds);
+      evals.push_back(r.iterations);
+      if (!r.converged) {
+        ++failed;
+        continue;
+      }
+      warm = r.variables;
+      const auto t0 = Clock::now();
+      const lin::StateSpace ss = lin::linearize(sim.model(), r.state, lin::Selection{});
+      lin_t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+      (void)ss;
+    }
+  std::printf(
+      "# build/bench/bench_trim %d   (c172x full trims, h 1000..8000 ft x vt 140..220 ft/s)\n", n);
+  std::printf("points %d, failed %d\n", n * n, failed);
+  std::printf("median trim time, warm-started: %.3f ms (median %.0f evaluations)\n",
+              1e3 * median(trim_t), median(evals));
+  std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
+  return failed;
 }
 
 int main(int argc, char** argv) {
@@ -70,5 +123,6 @@ int main(int argc, char** argv) {
               1e3 * median(warm_t), median(ev));
   std::printf("median trim time, cold-started: %.3f ms\n", 1e3 * median(cold_t));
   std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
+  failed += c172x_sweep(std::min(n, 10));
   return failed == 0 ? 0 : 1;
 }
