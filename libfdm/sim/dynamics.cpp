@@ -37,10 +37,11 @@ Frames compute_frames(const Model& m, const State& s) {
   f.Tec2l = f.Tl2ec.transpose();
   f.Ti2b = quat_to_matrix(s.x.q_i2b);
   f.Tb2i = f.Ti2b.transpose();
-  f.Tl2b = f.Ti2b * (f.Tec2i * f.Tl2ec);
-  f.Tb2l = f.Tl2b.transpose();
+  // As FGPropagate::UpdateBodyMatrices: Tec2b = Ti2b Tec2i, then Tl2b = Tec2b Tl2ec.
   f.Tec2b = f.Ti2b * f.Tec2i;
   f.Tb2ec = f.Tec2b.transpose();
+  f.Tl2b = f.Tec2b * f.Tl2ec;
+  f.Tb2l = f.Tl2b.transpose();
   f.uvw = f.Ti2b * (s.x.v_eci - f.omega.cross(s.x.r_eci));
   f.pqr = s.x.w_bi - f.Ti2b * f.omega;
   return f;

@@ -114,6 +114,34 @@ TEST(FcsSensor, OwnSeedsGiveReproducibleIndependentStreams) {
   EXPECT_EQ(h["fcs/a"], next);  // the stream is part of State
 }
 
+// In a campaign each run keys the sensor streams with its own seed (State::stream_run) beside
+// the sensor's randomseed: the same seed property, another run, another noise; the same run
+// again, the same noise; stream_run 0 is a plain run.
+TEST(FcsSensor, CampaignRunsDrawTheirOwnNoise) {
+  const std::string body =
+      "<property>in</property><channel name=\"c\">"
+      "<sensor name=\"a\"><input>in</input><noise variation=\"ABSOLUTE\">1</noise></sensor>"
+      "</channel>";
+  FcsHarness plain(body), h(body);
+  const State start = h.s;
+  plain.step();
+  h.s.stream_run = 77;
+  h.step();
+  const double run77 = h["fcs/a"];
+  EXPECT_NE(run77, plain["fcs/a"]);
+  h.s = start;
+  h.s.stream_run = 77;
+  h.step();
+  EXPECT_EQ(h["fcs/a"], run77);
+  h.s = start;
+  h.s.stream_run = 78;
+  h.step();
+  EXPECT_NE(h["fcs/a"], run77);
+  h.s = start;
+  h.step();
+  EXPECT_EQ(h["fcs/a"], plain["fcs/a"]);
+}
+
 TEST(FcsInertialSensors, GyroAndAccelerometerOnARotatingBody) {
   FcsHarness h(R"(<channel name="c">
     <gyro name="gq"><axis>Y</axis></gyro>

@@ -76,5 +76,26 @@ TEST(WindsStage, RunsRepeatFromTheirSeedAndDifferAcrossSeeds) {
   EXPECT_EQ(trace(d), tc);  // the same seed by either property: the same turbulence
 }
 
+// Campaign runs key their turbulence with the run's seed (State::stream_run) beside the seed
+// property: two runs with the same simulation/randomseed draw different turbulence, the same
+// run twice (or restored from a snapshot) the same, and a plain run keys with 0.
+TEST(WindsStage, CampaignRunsDrawTheirOwnTurbulence) {
+  Simulation a = ball({});
+  const std::vector<double> plain = trace(a);
+  Simulation b = ball({});
+  const Simulation::Snapshot snap = b.snapshot();
+  b.state().stream_run = 0x1234'5678'9abcULL;
+  const std::vector<double> run1 = trace(b);
+  EXPECT_NE(run1, plain);
+  b.restore(snap);
+  b.state().stream_run = 0x1234'5678'9abcULL;
+  EXPECT_EQ(trace(b), run1);  // the same run again: bit for bit
+  b.restore(snap);
+  b.state().stream_run = 0x1234'5678'9abdULL;
+  EXPECT_NE(trace(b), run1);  // another run
+  b.restore(snap);
+  EXPECT_EQ(trace(b), plain);  // outside a campaign: JSBSim's seed semantics alone
+}
+
 }  // namespace
 }  // namespace sortie
