@@ -122,7 +122,10 @@ fs::path make_f16_root() {
 }
 
 // Atmos_11's initial state (reset_Atmos_11.xml's layout) with the given attitude and local
-// velocity, both in the simulator's local frame.
+// velocity, both in the simulator's local frame. Body rates: those of level flight, i.e. turning
+// with the local frame (attitude_rate frame="LOCAL" = 0), as SIM 04/05 start (their inertial q at
+// t = 0 is -0.00394 deg/s, Earth rate plus the transport rate); with zero Earth-relative rates the
+// open-loop run starts a phugoid and ends 0.63 ft / 4.7 ft from SIM 05 instead of 0.04 / 0.08.
 void write_reset(const fs::path& root, const Eigen::Vector3d& euler_deg,
                  const Eigen::Vector3d& v_fps, double alt_ic_ft) {
   std::ofstream o(root / "aircraft/f16/reset_trim.xml");
@@ -136,7 +139,7 @@ void write_reset(const fs::path& root, const Eigen::Vector3d& euler_deg,
     << euler_deg[1] << " </pitch> <yaw> " << euler_deg[2] << " </yaw> </orientation>\n"
     << "  <velocity unit=\"FT/SEC\" frame=\"LOCAL\"> <x> " << v_fps[0] << " </x> <y> " << v_fps[1]
     << " </y> <z> " << v_fps[2] << " </z> </velocity>\n"
-    << "  <attitude_rate unit=\"DEG/SEC\" frame=\"BODY\"> <x> 0 </x> <y> 0 </y> <z> 0 </z> "
+    << "  <attitude_rate unit=\"DEG/SEC\" frame=\"LOCAL\"> <x> 0 </x> <y> 0 </y> <z> 0 </z> "
        "</attitude_rate>\n"
     << "</initialize>\n";
 }
@@ -166,7 +169,7 @@ struct Point {
   double theta_deg, long_trim, throttle_trim;
 };
 struct Eval {
-  double r[3];                      // d2h/dt2, dV/dt [ft/s^2], dq/dt [rad/s^2] (geodetic h)
+  double r[3];                      // dVdown/dt, dV/dt [ft/s^2], dq/dt [rad/s^2]
   double fz_aero, h_ft, delta_rad;  // at t = 0; delta: geodetic - geocentric latitude
   double keas;
   double lqr_long, lqr_throttle;  // F16_control's switched LQR outputs (0 with the SAS off)
@@ -174,8 +177,8 @@ struct Eval {
 
 // Level, unaccelerated flight over the curved rotating Earth: the body accelerations are not
 // zero (the path curves with the Earth), so the residuals are the changes of altitude, airspeed
-// and pitch rate: vertical
-// acceleration d2h/dt2, dV/dt and dq/dt over the first 0.02 s.
+// and pitch rate: the vertical acceleration dVdown/dt (geodetic: d2h/dt2 to first order; h itself
+// is too noisy at 1e-9 ft to difference twice), dV/dt and dq/dt over the first 0.02 s.
 // Autopilot settings the trim runs with (F16_control's trimmed stick and throttle then absorb
 // its constant outputs, so the engaged autopilot starts in equilibrium).
 struct Autopilot {
@@ -202,7 +205,7 @@ Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft, double 
   sim.run_ic();
   const auto& p = sim.model().props;
   auto get = [&](const char* n) { return sim.state().v[*p.find(n)]; };
-  const char* names[3] = {"position/h-sl-ft", "velocities/vt-fps", "velocities/q-rad_sec"};
+  const char* names[3] = {"velocities/v-down-fps", "velocities/vt-fps", "velocities/q-rad_sec"};
   double start[3];
   for (int i = 0; i < 3; ++i) start[i] = get(names[i]);
   Eval e{{},
@@ -214,8 +217,7 @@ Eval evaluate_at(const fs::path& root, const Point& x, double alt_ic_ft, double 
          get("daveml/control/throttleLQRsw")};
   const double T = 0.02;  // 20 steps: the accelerations at t = 0, before any mode responds
   for (int k = 0; k < 20; ++k) sim.step();
-  e.r[0] = 2.0 * (get(names[0]) - start[0]) / (T * T);
-  for (int i = 1; i < 3; ++i) e.r[i] = (get(names[i]) - start[i]) / T;
+  for (int i = 0; i < 3; ++i) e.r[i] = (get(names[i]) - start[i]) / T;
   return e;
 }
 
@@ -282,10 +284,14 @@ struct Trimmed {
 
 // Atmos_11's trim; leaves reset_trim.xml holding the trimmed initial state.
 Trimmed trim_atmos11(const fs::path& root, bool autopilot) {
-  // NESC altitude is height above the ellipsoid; correct the IC's altitudeMSL once so that
-  // position/h-sl-ft starts at exactly 10,013 ft.
-  const Eval first = evaluate_at(root, {2.6389, 0.1296, 0.139}, 10013.0, 0.0);
-  const double alt_ic = 10013.0 + (10013.0 - first.h_ft);
+  // NESC altitude is height above the ellipsoid; correct the IC's altitudeMSL (twice) so that
+  // position/h-sl-ft starts at 10,013 ft to 1e-9 ft, as all three SIMs do.
+  double alt_ic = 10013.0;
+  Eval first{};
+  for (int i = 0; i < 2; ++i) {
+    first = evaluate_at(root, {2.6389, 0.1296, 0.139}, alt_ic, 0.0);
+    alt_ic += 10013.0 - first.h_ft;
+  }
   Point x = trim(root, alt_ic, first.delta_rad, {});
   const Eval open_loop = evaluate_at(root, x, alt_ic, first.delta_rad);
   if (!autopilot) return {x, open_loop, {}};
@@ -343,7 +349,9 @@ TEST(NescF16, Atmos11TrimAndOpenLoop) {
   EXPECT_NEAR(x.theta_deg, 2.6389, 0.002)
       << "trimmed stick " << x.long_trim << ", throttle " << x.throttle_trim;
   EXPECT_NEAR(e.fz_aero, -20401.3, 1.0);
-  for (double r : e.r) EXPECT_LT(std::fabs(r), 1e-5) << "trim did not converge";
+  for (double r : e.r)
+    EXPECT_LT(std::fabs(r), 1e-5) << "trim did not converge: " << e.r[0] << " " << e.r[1] << " "
+                                  << e.r[2];
   const std::string cmd = run_with_trim(root, "Atmos_11.xml", t);
   const auto r = run_command(cmd, root);
   ASSERT_EQ(r.exit_code, 0) << cmd << "\n" << r.output;
@@ -383,17 +391,16 @@ Table longitudinal(const Table& t, const std::string& time_col) {
   return out;
 }
 
-// Atmos_13p1/13p2: at every output time in 0..20 s our altitude, pitch and airspeed lie within
-// the spread (min..max) of SIM 02, 04 and 05, widened on each side by `margin` times the widest
-// that spread gets over the run (the simulations' own disagreement sets the scale).
-void fly_autopilot_case(const std::string& id, const std::string& folder,
-                        const std::map<std::string, double>& margin) {
+// Atmos_13p1/13p2 against the spread of SIM 02, 04 and 05. The spread at a reference sample time
+// (SIM 04's times, 0, 0.1, ..., 20 s; SIM 02 and 05 record the same instants, SIM 05's times in
+// single precision) is [min, max] of the three SIMs' values there; our 10 Hz output has a row at
+// each of those times. `margin` widens the spread on each side by that fraction of the widest
+// spread of the run (0: exactly within it). Prints, per variable, the sample furthest outside.
+void fly_autopilot_case(const std::string& id, const std::string& folder, double margin) {
   const fs::path root = make_f16_root();
   const Trimmed t = trim_atmos11(root, true);  // with the autopilot engaged, as it flies
-  // Engaged, the control law reads the air data of the previous evaluation (systems run before
-  // the auxiliary stage), which leaves ~1e-3 of the open-loop trim's 1e-6 residuals.
   for (double res : t.at.r)
-    EXPECT_LT(std::fabs(res), 2e-3) << "not in equilibrium with the autopilot on: " << res;
+    EXPECT_LT(std::fabs(res), 1e-5) << "not in equilibrium with the autopilot on: " << res;
   const std::string cmd = run_with_trim(root, id + ".xml", t);
   const auto r = run_command(cmd, root);
   ASSERT_EQ(r.exit_code, 0) << cmd << "\n" << r.output;
@@ -403,45 +410,57 @@ void fly_autopilot_case(const std::string& id, const std::string& folder,
   for (const char* sim : {"02", "04", "05"})
     refs.push_back(longitudinal(
         read_csv(reference_dir() / "nasa/atmos" / folder / (id + "_sim_" + sim + ".csv")), "time"));
-  for (const auto& [col, m] : margin) {
-    double worst = 0.0, worst_t = 0.0, width = 0.0;
-    for (std::size_t i = 0; i < ours.rows(); ++i) {
-      const double time = ours.column("Time")[i], x = ours.column(col)[i];
+  const auto& times = refs[1].column("time");
+  for (const std::string col : {"altitudeMsl_ft", "eulerAngle_deg_Pitch", "speed_ft_s"}) {
+    double worst = -HUGE_VAL, worst_t = 0.0, width = 0.0, lo_w = 0.0, hi_w = 0.0, x_w = 0.0;
+    std::size_t outside = 0, compared = 0;
+    for (const double time : times) {
+      if (time > 20.0 + 1e-9) break;
+      const auto x = interpolate(ours, "Time", col, time, 1e-9);
+      ASSERT_TRUE(x) << "no output row at t = " << time;
       double lo = HUGE_VAL, hi = -HUGE_VAL;
       for (const auto& ref : refs) {
         const auto y = interpolate(ref, "time", col, time, 1e-6);
         ASSERT_TRUE(y) << ref.source << " does not cover t = " << time;
         lo = std::min(lo, *y), hi = std::max(hi, *y);
       }
-      const double outside = std::max(lo - x, x - hi);
-      if (outside > worst) worst = outside, worst_t = time;
+      const double out = std::max(lo - *x, *x - hi);
+      if (out > 0.0) ++outside;
+      if (out > worst) worst = out, worst_t = time, lo_w = lo, hi_w = hi, x_w = *x;
       width = std::max(width, hi - lo);
+      ++compared;
     }
-    std::printf("%s %s: furthest outside the SIM 02/04/05 spread %.4f (max spread %.4f)\n",
-                id.c_str(), col.c_str(), worst, width);
-    EXPECT_LE(worst, m * width) << id << " " << col << " leaves the SIM 02/04/05 spread by "
-                                << worst << " at t = " << worst_t;
+    EXPECT_EQ(compared, 201u);
+    std::printf(
+        "%s %s: %zu of %zu samples outside the SIM 02/04/05 spread; furthest %.5f at t = %.1f "
+        "(ours %.5f, spread %.5f..%.5f; widest spread %.4f)\n",
+        id.c_str(), col.c_str(), outside, compared, std::max(worst, 0.0), worst_t, x_w, lo_w, hi_w,
+        width);
+    EXPECT_LE(worst, margin * width) << id << " " << col << " leaves the SIM 02/04/05 spread by "
+                                     << worst << " at t = " << worst_t << "\n"
+                                     << cmd;
   }
   if (!::testing::Test::HasFailure()) fs::remove_all(root);
 }
 
-// Margin 2% of the widest spread: we measure up to 1% (0.003 ft/s of 0.30 ft/s on 13p1's
-// airspeed), from output sampling and the control law's one-evaluation lag on air data.
+const char* const k13p1 = "Atmos_13p1_SubsonicAltitudeChangeF16";
+const char* const k13p2 = "Atmos_13p2_SubsonicAirspeedChangeF16";
+
+// Exactly within the spread (the acceptance). Fails by less than 1% of the widest spread,
+// only where SIM 05 bounds it: SIM 05 behaves as this model integrated with Adams-Bashforth 2 at
+// 100 Hz (which reproduces SIM 05's pitch after the step to 2e-4 deg where we, converged, differ
+// by 4e-3), and SIM 05's airspeed settles 0.0028 ft/s below the trim in its first 0.3 s.
+// Measured: theta 0.0026 deg outside at 6.8 s, altitude 0.0069 ft at 13.4 s, airspeed 0.0029 ft/s
+// at 13.3 s.
+TEST(NescF16, DISABLED_Atmos13p1WithinSpread) { fly_autopilot_case("Atmos_13p1", k13p1, 0.0); }
+// Measured: airspeed 0.0227 ft/s outside at 5.2 s, theta 0.0019 deg at 5.1 s, altitude 0.0013 ft
+// at 10.5 s (the same two SIM 05 effects).
+TEST(NescF16, DISABLED_Atmos13p2WithinSpread) { fly_autopilot_case("Atmos_13p2", k13p2, 0.0); }
+
+// Within the spread widened by 2% of its widest extent on each side (we measure up to 0.7%).
 constexpr double kSpreadMargin = 0.02;
-
-TEST(NescF16, Atmos13p1AltitudeChange) {
-  fly_autopilot_case("Atmos_13p1", "Atmos_13p1_SubsonicAltitudeChangeF16",
-                     {{"altitudeMsl_ft", kSpreadMargin},
-                      {"eulerAngle_deg_Pitch", kSpreadMargin},
-                      {"speed_ft_s", kSpreadMargin}});
-}
-
-TEST(NescF16, Atmos13p2AirspeedChange) {
-  fly_autopilot_case("Atmos_13p2", "Atmos_13p2_SubsonicAirspeedChangeF16",
-                     {{"altitudeMsl_ft", kSpreadMargin},
-                      {"eulerAngle_deg_Pitch", kSpreadMargin},
-                      {"speed_ft_s", kSpreadMargin}});
-}
+TEST(NescF16, Atmos13p1AltitudeChange) { fly_autopilot_case("Atmos_13p1", k13p1, kSpreadMargin); }
+TEST(NescF16, Atmos13p2AirspeedChange) { fly_autopilot_case("Atmos_13p2", k13p2, kSpreadMargin); }
 
 }  // namespace
 }  // namespace sortie::test

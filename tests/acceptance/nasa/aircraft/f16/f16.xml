@@ -52,6 +52,12 @@
     <property value="10013.0"> fcs/f16/altitude-cmd-ft </property>
     <property value="287.8088596053291"> fcs/f16/keas-cmd </property>
     <property value="45.0"> fcs/f16/course-cmd-deg </property>
+  </system>
+  <aerodynamics>
+    <!-- F16_control.dml is evaluated here, before the aero model, rather than in the system: it
+         is a static law (no states), so it must see this evaluation's air data (alpha, KEAS);
+         in a system it would see the previous evaluation's, a 1 ms delay that leaves 1e-3
+         residuals in the engaged trim. -->
     <!-- The control law's Euler angles are relative to the geodetic horizon, as ours (and JSBSim
          1.3's) are: the correction below, kept for decks on a geocentric frame, is zero. -->
     <function name="fcs/f16/delta-lat-deg">
@@ -94,8 +100,6 @@
       <output var="rudderDeflection" property="fcs/f16/rudder-deg"/>
       <output var="powerLeverAngle" property="fcs/f16/throttle-pct"/>
     </daveml>
-  </system>
-  <aerodynamics>
     <daveml file="F16_aero.dml" prefix="daveml/aero">
       <input var="trueAirspeed" property="velocities/vt-fps" unit="FT/SEC"/>
       <input var="angleOfAttack" property="aero/alpha-deg" unit="DEG"/>
