@@ -1,10 +1,10 @@
 #include "libfdm/model/function.h"
-#include "libfdm/model/dispersion.h"
 
 #include <array>
 #include <limits>
 #include <string_view>
 
+#include "libfdm/model/dispersion.h"
 #include "libfdm/model/function_node.h"
 
 namespace sortie {
@@ -112,6 +112,7 @@ class Builder {
 
   void argument(const Element& el);
   void table(const Element& el);
+  void bind_named_table(const Element& el);
   void top_level(const Element& function_el);
   Expr finish() { return Expr(std::shared_ptr<const ExprProgram>(std::move(prog_))); }
   void set_var(PropId v) { var_ = v; }
@@ -251,6 +252,28 @@ void Builder::fold(std::uint32_t at) {
   constant(x);
 }
 
+// JSBSim's FGTable::bind: a named table's value is the read-only property of that name ("#"
+// becomes the engine index inside engines, where JSBSim refuses a name without "#").
+void Builder::bind_named_table(const Element& el) {
+  std::string name = el.attr_or("name", "");
+  if (name.empty() || fc_.in_named_table) return;
+  if (!fc_.index_substitution.empty()) {
+    if (name.find('#') == std::string::npos) return;  // JSBSim refuses it; we leave it unbound
+    name = replace_hash(name, fc_.index_substitution);
+  }
+  const bool taken = fc_.props.find(name).has_value();
+  const PropId id = fc_.props.define(name, kRead, 0.0, el.loc);
+  if (taken) return;  // someone else writes it
+  fc_.in_named_table = true;
+  Function f;
+  f.name = PropertyRegistry::canonical(name);
+  f.output = id;
+  f.loc = el.loc;
+  f.expr = fc_.compile(el);
+  fc_.in_named_table = false;
+  fc_.named_tables.push_back(std::move(f));
+}
+
 void Builder::table(const Element& el) {
   const std::string type = el.attr_or("type", "");
   if (type == "internal") el.fail("an internal table cannot be used as a function argument");
@@ -270,6 +293,7 @@ void Builder::table(const Element& el) {
   for (std::size_t k = 0; k < static_cast<std::size_t>(dim); ++k)
     if (!axes[k]) el.fail(std::string("<table> lacks the lookup=\"") + kAxis[k] + "\" axis");
   Table data = parse_table_body(el, dim);
+  bind_named_table(el);
   std::uint32_t at = here();
   push(Expr::Node{Op::kTable, 0, 1, static_cast<std::int32_t>(prog_->tables.size()), 0.0, 0.0});
   prog_->tables.push_back(std::move(data));

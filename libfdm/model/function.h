@@ -63,6 +63,11 @@ struct FunctionCompiler {
   // index, e.g. "0"); empty outside them, where a "#" is a load error.
   std::string index_substitution;
   std::map<std::string, const Element*> templates;
+  // Named tables (<table name="..">, not internal) met so far: JSBSim binds each name as a
+  // read-only property holding the table's value. Each entry writes that property; the model
+  // runs them after every evaluation.
+  std::vector<Function> named_tables{};
+  bool in_named_table = false;  // compiling one of them (so it is not registered twice)
 
   // Record a <function type="template" name=".."> (the element must outlive the compiler).
   void add_template(const Element& function_el);

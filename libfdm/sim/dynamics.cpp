@@ -475,6 +475,7 @@ void evaluate(const Model& m, State& s, Discrete mode) {
   set3(v, k.l_total, k.m_total, k.n_total, M);
   set3(v, k.fbx_weight, k.fby_weight, k.fbz_weight, v[k.mass] * (f.Tec2b * g_ecef));
   accelerations(m, f, J, F, M, g_ecef, mode, s);
+  run_functions(m.named_tables, s);
 }
 
 }  // namespace sortie

@@ -53,6 +53,7 @@ Model compile_model(const AircraftSource& src, const LoadPaths& paths,
   m.planet = default_planet();
   ModelCompiler mc{m, paths, src.folder, {m.props, {}, {}}, out_directives, {}};
   mc.compile_document(src.root);
+  m.named_tables = std::move(mc.fc.named_tables);
   return m;
 }
 

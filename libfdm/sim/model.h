@@ -75,6 +75,9 @@ struct Model {
   Aerodynamics aero;
   std::vector<ExternalForce> external;
   std::vector<Function> system_functions;  // <function> at the top level or in systems
+  // Named tables inside functions, as the read-only properties JSBSim binds (FGTable::bind):
+  // written after each evaluation from that evaluation's inputs.
+  std::vector<Function> named_tables;
   // Functions whose output is atmosphere/override/{temperature,pressure,density} [R, psf,
   // slug/ft^3]: run at the start of the atmosphere stage so the override applies to the same
   // evaluation (JSBSim reads such a property set by a function one frame late).

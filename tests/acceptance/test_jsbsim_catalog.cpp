@@ -68,8 +68,8 @@ TEST(JsbsimCatalog, Mk82) { check_catalog("mk82"); }
 TEST(JsbsimCatalog, C172x) { check_catalog("c172x"); }
 TEST(JsbsimCatalog, C172r) { check_catalog("c172r"); }
 TEST(JsbsimCatalog, B737) { check_catalog("737"); }
-// Known failing, see the issue-3 note: "CDdHT" (an unprefixed f16 function name) is not listed.
-TEST(JsbsimCatalog, DISABLED_F16) { check_catalog("f16"); }
+// f16.xml names a table inside a function ("CDdHT"): JSBSim binds it as a read-only property.
+TEST(JsbsimCatalog, F16) { check_catalog("f16"); }
 
 }  // namespace
 }  // namespace sortie::test

@@ -382,5 +382,23 @@ TEST(Function, AllReferenceFunctionsCompile) {
   EXPECT_GT(count, 100);
 }
 
+// JSBSim's FGTable::bind: <table name="CDdHT"> inside a function is the read-only property
+// CDdHT; the compiler hands back a function writing it (the model runs these after each
+// evaluation). Linear in a between breakpoints 0 -> 1, 4 -> 9: a = 2 gives 5.
+TEST(Function, NamedTableIsAReadOnlyProperty) {
+  Fixture f;
+  const Expr e = f.compile(
+      "<function><product><v>2</v><table name=\"CDdHT\"><independentVar>a</independentVar>"
+      "<tableData> 0 1 \n 4 9 </tableData></table></product></function>");
+  const auto id = f.props.find("CDdHT");
+  ASSERT_TRUE(id);
+  EXPECT_EQ(f.props.info(*id).flags, kRead);
+  ASSERT_EQ(f.fc.named_tables.size(), 1u);
+  EXPECT_EQ(f.fc.named_tables[0].output, *id);
+  f.v = f.props.initial_values();
+  EXPECT_NEAR(e.eval(f.v.data(), f.rng), 10.0, kTol);
+  EXPECT_NEAR(f.fc.named_tables[0].expr.eval(f.v.data(), f.rng), 5.0, kTol);
+}
+
 }  // namespace
 }  // namespace sortie
