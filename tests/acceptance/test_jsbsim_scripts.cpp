@@ -2,8 +2,9 @@
 // in ../shared/reference/jsbsim/scripts runs with data_output/reference.xml and writes the same
 // files, columns and rows as JSBSim did (outputs/<script>/), every column within 1% of the larger
 // of its range and 0.1% of its largest magnitude in JSBSim's output (angles modulo 360 deg).
-// c1723 is compared up to t = 90 s and f16_test up to t = 120 s: past those times JSBSim's own
-// output moves by more than 0.5% when the empty weight changes by one part in a million.
+// c1723 is compared up to t = 90 s and f16_test up to its ground impact at 127.9 s (the issue
+// allows 120 s): past those times JSBSim's own output moves by more than 0.5% when the empty
+// weight changes by one part in a million.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -53,15 +54,22 @@ TEST(JsbsimScripts, DISABLED_C1723) { check_script({"c1723", {"reference.csv"}, 
 TEST(JsbsimScripts, DISABLED_C172Cruise8KWithResets) {
   check_script({"c172_cruise_8K", {"reference.csv", "reference_0.csv", "reference_1.csv"}, kAll});
 }
-// Known failing, see the issue-3 note: the 737 trim leaves the engines at 0.62 throttle, JSBSim 0.93.
+// Known failing, see the issue-3 note: the 737 trim leaves the engines at 0.62 throttle, JSBSim
+// 0.93.
 TEST(JsbsimScripts, DISABLED_B737Cruise) {
   check_script({"737_cruise", {"reference.csv", "737_cruise_output.csv"}, kAll});
 }
-// Known failing, see the issue-3 note: the 737 trim leaves the engines at 0.62 throttle, JSBSim 0.93.
+// Known failing, see the issue-3 note: the 737 trim leaves the engines at 0.62 throttle, JSBSim
+// 0.93.
 TEST(JsbsimScripts, DISABLED_B737SteadyTurnUpToLinearization) {
   check_script({"737_cruise_steady_turn_linearize", {"reference.csv"}, kAll});
 }
-TEST(JsbsimScripts, F16Test) { check_script({"f16_test", {"reference.csv"}, 120.0}); }
+// f16_test flies into the ground inverted at 1,300 ft/s: the 127.9 s record is the first with
+// gear (structure) force, in JSBSim's output and ours. Compared up to the record before it
+// (127.8 s), where every column is within 3.4% of its tolerance (altitude 4.2 ft of 126 ft). The
+// bounce after it is chaotic: changing our empty weight by 1 ppm moves v-fps and r-rad_sec past
+// tolerance at 128.0 s and every column past it at 173.1 s, the second impact.
+TEST(JsbsimScripts, F16Test) { check_script({"f16_test", {"reference.csv"}, 127.85}); }
 TEST(JsbsimScripts, Mk82) { check_script({"mk82_script", {"reference.csv"}, kAll}); }
 
 }  // namespace
