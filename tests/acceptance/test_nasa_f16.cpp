@@ -457,7 +457,8 @@ TEST(NescF16, DISABLED_Atmos13p1WithinSpread) { fly_autopilot_case("Atmos_13p1",
 // at 10.5 s (the same two SIM 05 effects).
 TEST(NescF16, DISABLED_Atmos13p2WithinSpread) { fly_autopilot_case("Atmos_13p2", k13p2, 0.0); }
 
-// Within the spread widened by 2% of its widest extent on each side (we measure up to 0.7%).
+// Within the spread widened by 2% of its widest extent on each side (we measure up to 0.96%, 13p1
+// airspeed).
 constexpr double kSpreadMargin = 0.02;
 TEST(NescF16, Atmos13p1AltitudeChange) { fly_autopilot_case("Atmos_13p1", k13p1, kSpreadMargin); }
 TEST(NescF16, Atmos13p2AirspeedChange) { fly_autopilot_case("Atmos_13p2", k13p2, kSpreadMargin); }
