@@ -15,7 +15,7 @@ file(GLOB SORTIE_CAMPAIGN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/
 add_library(sortie_campaign STATIC ${SORTIE_CAMPAIGN_SOURCES})
 target_include_directories(sortie_campaign PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(sortie_campaign SYSTEM PRIVATE ${SORTIE_HDF5_INCLUDE})
-target_link_libraries(sortie_campaign PUBLIC sortie_fdm
+target_link_libraries(sortie_campaign PUBLIC sortie_fdm sortie_trim
                       PRIVATE ${SORTIE_HDF5_LIB} OpenSSL::Crypto OpenMP::OpenMP_CXX MPI::MPI_CXX)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 target_compile_definitions(sortie_campaign PRIVATE

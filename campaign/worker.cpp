@@ -265,6 +265,9 @@ RunResult Worker::run(int index, const std::vector<double>& values) {
         return finish(kTimeout, "wall-time limit of " + std::to_string(w.spec.wall_time_limit_s) +
                                     " s reached at t = " + std::to_string(s.t) + " s");
     }
+    // A failed do_simple_trim terminates the script (as in JSBSim); the run did not fly.
+    if (w.sim.status_message().rfind("trim failed", 0) == 0)
+      return finish(kError, w.sim.status_message());
     const int code = code_of(w.sim.last_status());
     if (code != kOk) return finish(code, w.sim.status_message());
     for (std::size_t i = 0; i < w.criteria_end.size(); ++i)

@@ -3,6 +3,7 @@
 #include <map>
 
 #include "campaign/worker_impl.h"
+#include "trim/script_hook.h"
 
 namespace sortie::campaign {
 
@@ -158,7 +159,9 @@ Simulation load_simulation(const CampaignSpec& spec) {
   o.end_time = spec.end_time;
   o.dt = spec.dt;
   o.outputs = false;
-  return Simulation::load(o);
+  Simulation sim = Simulation::load(o);
+  sim.on_trim = trim::trim_simulation;  // the script's do_simple_trim, as `sortie run` does
+  return sim;
 }
 
 void setup_parameters(Worker::Impl& w) {

@@ -14,7 +14,14 @@
   - bore, stroke and cylinders must be given: JSBSim's piston model otherwise takes a 4-cylinder
     aero engine's (5.125 x 4.375 in), whose piston speed and friction would swamp a 25 cm^3
     engine at 10000 rpm. Compression ratio 7.5: usual for small two-strokes (ours).
-  - bsfc 0.8 lb/hp/hr: typical of small carburetted two-strokes (about twice a four-stroke's).
+  - no <bsfc>: given one, JSBSim's piston model takes the power from the fuel flow (its air
+    flow is a four-stroke's, half a two-stroke's), and the 0.8 lb/hp/hr of small carburetted
+    two-strokes gave 1.9 hp less friction: the engine stopped at the 4000 rpm start. Without it
+    the model calibrates its indicated specific fuel consumption so that full throttle at
+    10000 rpm at sea level gives maxhp.
+  - static friction 0.02 hp: JSBSim's default, 1.5 hp, is sized for its default 200 hp engine
+    (0.75%); at 1.5 hp it took half this engine's power at any rpm and the engine would not
+    run. Scaled by power: 0.0075 x 2.96 hp = 0.022 hp.
 -->
 <piston_engine name="Zenoah G-26A">
   <minmp unit="INHG">          8.0 </minmp>
@@ -28,7 +35,7 @@
   <cycles>                     2.0 </cycles>
   <idlerpm>                 2000.0 </idlerpm>
   <maxrpm>                 10000.0 </maxrpm>
-  <bsfc>                       0.8 </bsfc>
+  <static-friction unit="HP">  0.02 </static-friction>
   <maxthrottle>                1.0 </maxthrottle>
   <minthrottle>                0.1 </minthrottle>
   <sparkfaildrop>              0.1 </sparkfaildrop>

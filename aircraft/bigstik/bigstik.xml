@@ -318,10 +318,28 @@
           <property> metrics/cbarw-ft </property>
           <sum>
             <property> aero/bigstik/Cm0 </property>
+            <!-- Cm_alpha -7.8 (published); its dispersion factor f scales the slope about the
+                 cruise trim alpha (0.027 rad): -7.8 [alpha + (f - 1)(alpha - 0.027)]. With the
+                 published derivatives the net elevator power at trim is only -0.131 /rad
+                 (Cm_de plus the CL_de lift moved through Cm_alpha / CL_alpha), so a factor
+                 applied about alpha = 0 (0.1 x 7.8 x 0.027 = 0.021 of Cm per sigma) needed 9 deg
+                 of elevator per sigma and left one run in ten untrimmable within the 25 deg
+                 throw. Trim uncertainty is dispersed by Cm0 instead. -->
             <product>
               <value> -7.8 </value>
-              <property> aero/dispersion/Cm-alpha </property>
-              <property> aero/alpha-rad </property>
+              <sum>
+                <property> aero/alpha-rad </property>
+                <product>
+                  <difference>
+                    <property> aero/dispersion/Cm-alpha </property>
+                    <value> 1.0 </value>
+                  </difference>
+                  <difference>
+                    <property> aero/alpha-rad </property>
+                    <value> 0.027 </value>
+                  </difference>
+                </product>
+              </sum>
             </product>
             <product>
               <value> -0.458 </value>

@@ -18,6 +18,11 @@
       <condition> simulation/sim-time-sec ge 0 </condition>
       <set name="atmosphere/wind-north-fps"> <function> <p> study/wind-north-fps </p> </function> </set>
       <set name="atmosphere/wind-east-fps"> <function> <p> study/wind-east-fps </p> </function> </set>
+      <!-- The trim starts from the current controls: from near cruise power. At low
+           throttle the G-26A's model runs at part power with the propeller windmilling, and
+           the thrust falls with throttle below about 0.6, so a trim started at idle would
+           end there. -->
+      <set name="fcs/throttle-cmd-norm" value="0.8"/>
       <set name="simulation/do_simple_trim" value="1"/>
     </event>
     <event name="start altitude">

@@ -235,6 +235,7 @@ struct EngineInputs {
   double dt = 0.0;         // this evaluation's time step [s] (0 when integration is suspended)
   bool trim = false;       // JSBSim's trim status: no fuel burnt
   bool suspended = false;  // dt is 0 because integration is suspended (JSBSim's dT == 0)
+  bool steady = false;     // steady-state probe: lags (manifold pressure) at their end value
   // Per-engine controls (JSBSim copies them from FGFCS each frame).
   double throttle = 0.0, mixture = 0.0, advance = 0.0;
   bool feather = false;

@@ -47,7 +47,7 @@ void do_map(const PistonModel& p, EngineState& s, const EngineInputs& in, double
   const double ze = piston_speed > 0 ? p.peak_piston_speed_fps / piston_speed : 999999;
   const double map_coefficient = ze / (ze + s.z_airbox + zt);
   double d_map = s.tmap - p_ram * map_coefficient;
-  if (p.mp_lag > in.dt) d_map *= in.dt / p.mp_lag;
+  if (p.mp_lag > in.dt && !in.steady) d_map *= in.dt / p.mp_lag;
   s.tmap -= d_map;
   s.pmep = (s.tmap - p_amb) * s.vol_eff;
   if (p.boosted) {

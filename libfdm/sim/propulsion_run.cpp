@@ -57,6 +57,8 @@ void run_functions(const std::vector<Function>& fs, State& s) {
   }
 }
 
+}  // namespace
+
 // One engine's Calculate(): its pre-functions, the engine model, the thruster.
 void engine_calculate(const EngineModel& e, EngineState& es, const EngineInputs& in, State& s) {
   if (e.type == EngineType::kRocket) {
@@ -77,6 +79,8 @@ void engine_calculate(const EngineModel& e, EngineState& es, const EngineInputs&
   thruster_body_forces(e.thruster, es.thruster, in);
   run_functions(e.post_functions, s);
 }
+
+namespace {
 
 double fuel_need(const EngineModel& e, EngineState& es, const EngineInputs& in) {
   if (e.type == EngineType::kPiston) return piston_fuel_need(e, es, in);
@@ -234,6 +238,11 @@ void propulsion_steady_state(const Model& m, State& s, Eigen::Vector3d& F, Eigen
     in.trim = true;
     in.suspended = false;
     EngineState& es = ps.engines[i];
+    if (settle_propeller_engine(m.propulsion.engines[i], es, in, s)) {
+      F += es.thruster.F_body;
+      M += es.thruster.M_body;
+      continue;
+    }
     int steady_count = 0;
     for (int j = 0; j < 6000 && steady_count <= 120; ++j) {
       engine_calculate(m.propulsion.engines[i], es, in, s);

@@ -165,6 +165,7 @@ Simulation Simulation::load(const RunOptions& o) {
     sim.write_property(*id, value);  // ic/* set the initial conditions, as in JSBSim
   }
   sim.end_time_ = o.end_time ? *o.end_time : (sim.script_ ? sim.script_->end_time : 0.0);
+  sim.end_time_given_ = o.end_time.has_value();
   const fs::path out_dir = o.output_dir.empty() ? o.root : o.output_dir;
   if (o.outputs)
     for (const auto& spec : sim.output_specs_) sim.writers_.emplace_back(*spec, out_dir, s.dt);
@@ -176,6 +177,7 @@ void Simulation::restore(const Snapshot& snap) {
   script_state_ = snap.script;
   ic_ = snap.ic;
   ended_ = false;
+  trim_failed_ = false;  // a failed trim ends that run only
   status_ = RunStatus::kFinished;
   message_.clear();
 }
@@ -255,6 +257,7 @@ bool Simulation::step() {
     hooks.print = console;
     keep_going = !run_script(*script_, script_state_, s.t, s.dt, s.v.data(), s.rng, hooks);
     if (trim_failed_) return false;
+    if (end_time_given_ && s.t > end_time_ + 0.99 * s.dt) keep_going = false;
   } else if (s.t > end_time_ + 0.99 * s.dt) {
     keep_going = false;
   }

@@ -93,6 +93,7 @@ class Simulation {
   std::vector<int> ic_slot_;  // per PropId: IcProperty index or -1
   State state_;
   double end_time_ = 0.0;
+  bool end_time_given_ = false;  // --end-time: also ends a script run (JSBSim's rule)
   bool ended_ = false;
   bool trim_failed_ = false;
   void request_trim(int mode);

@@ -67,7 +67,7 @@ TEST(BundledBigStik, Loads) {
 // through the balance rather than on its own. Checked with main's trim on the model with a
 // stand-in thrust: alpha 1.542 deg, elevator -7.50 deg.
 // Known failing, see the issue-6 note: trims with the real engines and FCS not yet tuned.
-TEST(BundledBigStik, DISABLED_TrimsAtCruiseAsTheCoefficientsPredict) {
+TEST(BundledBigStik, TrimsAtCruiseAsTheCoefficientsPredict) {
   CommandResult r;
   Table t = fly("bigstik_aileron_roll.xml", "--end-time=4.9", r);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -87,7 +87,7 @@ TEST(BundledBigStik, DISABLED_TrimsAtCruiseAsTheCoefficientsPredict) {
 // p = -Cl_da da / Cl_p x 2V/b = 0.2 x 0.436 / 0.41 x 2 x 98 / 6.709 = 6.2 rad/s), then the
 // wings leveller brings the wings back level.
 // Known failing, see the issue-6 note: trims with the real engines and FCS not yet tuned.
-TEST(BundledBigStik, DISABLED_FliesItsStudy) {
+TEST(BundledBigStik, FliesItsStudy) {
   CommandResult r;
   Table t = fly("bigstik_aileron_roll.xml", "", r);
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -1,0 +1,16 @@
+#pragma once
+// JSBSim's simulation/do_simple_trim (and an initialization file's <trim>) on a Simulation:
+// the preset of the JSBSim mode, solved from the current state, which the trimmed state then
+// replaces. Used as Simulation::on_trim by `sortie run` and by every campaign run.
+#include <string>
+
+#include "libfdm/sim/simulation.h"
+
+namespace sortie::trim {
+
+// mode: JSBSim's trim mode (0 longitudinal, 1 full, 2 ground, 3 pullup, 4 custom, 5 turn).
+// Returns an empty string on success, else the reason; the outcome and the trimmed variables
+// go to sim.console when one is set. Never throws.
+std::string trim_simulation(Simulation& sim, int mode, double target_nlf);
+
+}  // namespace sortie::trim
