@@ -1,5 +1,6 @@
 #include "campaign/worker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -266,8 +267,12 @@ RunResult Worker::run(int index, const std::vector<double>& values) {
                                     " s reached at t = " + std::to_string(s.t) + " s");
     }
     // A failed do_simple_trim terminates the script (as in JSBSim); the run did not fly.
-    if (w.sim.status_message().rfind("trim failed", 0) == 0)
-      return finish(kError, w.sim.status_message());
+    // Its metrics are absent (NaN), not the values of the untrimmed first frame.
+    if (w.sim.status_message().rfind("trim failed", 0) == 0) {
+      RunResult out = finish(kError, w.sim.status_message());
+      std::fill(out.metrics.begin(), out.metrics.end(), kNaN);
+      return out;
+    }
     const int code = code_of(w.sim.last_status());
     if (code != kOk) return finish(code, w.sim.status_message());
     for (std::size_t i = 0; i < w.criteria_end.size(); ++i)

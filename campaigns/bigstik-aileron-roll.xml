@@ -8,9 +8,17 @@
   Run:     sortie campaign campaigns/bigstik-aileron-roll.xml
   Report:  sortie report <archive>
   Spreads (1 sigma, ours): coefficients 10% (roll damping and aileron power, the two that set
-  the roll rate, and lift, drag, pitch and weathercock stiffness), Cm0 0.01 absolute; speed
-  3 ft/s; wind 6.6 ft/s (2 m/s) per horizontal component, the calm-day wind R/C flight tests
-  are flown in.
+  the roll rate, drag and weathercock stiffness), lift 5%, Cm0 0.01 absolute; speed 3 ft/s;
+  wind 6.6 ft/s (2 m/s) per horizontal component, the calm-day wind R/C flight tests are
+  flown in. The wind is set just before the trim with the ground speed kept (JSBSim's rule),
+  so a tail or head wind also lowers or raises the trimmed airspeed.
+  Cm_alpha 3%: the published derivatives put the neutral point 1.47 MAC behind the CG (Cm_alpha
+  / CL_alpha) and the tail's lift 2.06 MAC behind it (l_h / cbar); their difference is all the
+  trim elevator has (-0.131 /rad of net pitch control), and a 10% spread (0.15 MAC per sigma)
+  reversed it within 2.5 sigma, leaving one run in ten untrimmable. 3% is 4.4% MAC per sigma,
+  the size of a neutral point estimate's error. With these spreads about 2% of the runs
+  cannot trim within the 25 deg elevator throw (low airspeed in a tail wind with a low Cm0):
+  those are reported as failed runs, with the trim's reason.
 -->
 <campaign name="bigstik-aileron-roll">
   <script root=".." file="campaigns/scripts/bigstik_aileron_roll.xml"/>
@@ -24,7 +32,7 @@
     <dispersion name="Cl_da factor" property="aero/dispersion/Cl-da" distribution="normal" mean="1" sigma="0.1"/>
     <dispersion name="CL factor" property="aero/dispersion/CL" distribution="normal" mean="1" sigma="0.05"/>
     <dispersion name="CD factor" property="aero/dispersion/CD" distribution="normal" mean="1" sigma="0.1"/>
-    <dispersion name="Cm_alpha factor" property="aero/dispersion/Cm-alpha" distribution="normal" mean="1" sigma="0.1"/>
+    <dispersion name="Cm_alpha factor" property="aero/dispersion/Cm-alpha" distribution="normal" mean="1" sigma="0.03"/>
     <dispersion name="Cn_beta factor" property="aero/dispersion/Cn-beta" distribution="normal" mean="1" sigma="0.1"/>
     <dispersion name="Cm0" property="aero/bigstik/Cm0" distribution="normal" mean="0.15" sigma="0.01"/>
     <dispersion name="initial speed" property="ic/vt-fps" unit="FT/SEC" distribution="normal" mean="98" sigma="3"/>

@@ -26,13 +26,28 @@ MAX_CHANNELS = 12
 MAX_SCATTER = 6
 
 
+def readable_dispersion(name):
+    """A model dispersion is named by its element path and place ("mass_balance/location[CG]/x@
+    bigstik.xml:72"); figures and tables show "CG x (bigstik.xml:72)". Other names are kept."""
+    path, at, place = name.partition("@")
+    if not at or "/" not in path:
+        return name
+    parts = [p for p in path.split("/") if p not in ("mass_balance", "metrics", "propulsion")]
+    words = []
+    for p in parts:
+        base, _, key = p.partition("[")
+        words.append(key.rstrip("]") if key else base)
+    return f"{' '.join(words)} ({place})"
+
+
 class Report:
     def __init__(self, archive, outdir):
         self.a = archive
         self.outdir = outdir
         self.doc = html_doc.Document()
         self.status, self.messages, self.seeds, self.wall = archive.runs()
-        self.samples = archive.table("/samples")
+        values, names, units, origins = archive.table("/samples")
+        self.samples = (values, [readable_dispersion(n) for n in names], units, origins)
         self.metrics = archive.table("/metrics")
         self.n = max(self.status.size, self.samples[0].shape[0], self.metrics[0].shape[0])
         if self.status.size < self.n:  # runs table shorter than the data: unknown = pending
