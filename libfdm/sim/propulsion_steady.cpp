@@ -112,17 +112,29 @@ bool settle_propeller_engine(const EngineModel& e, EngineState& es, const Engine
   } else if (variable && th.constant_speed != 0 && !th.reversed) {
     const double governed = t.min_rpm + (t.max_rpm - t.min_rpm) * in.advance;
     auto g = [&](double x) { return p.rate(governed, x); };
-    const double g_lo = g(t.min_pitch), g_hi = g(t.max_pitch);
+    // The governor coarsens the blades from the fine stop while the propeller overspeeds: the
+    // steady blade angle is the first one, going up, where the RPM stops rising. Scanned in
+    // steps because the power need not rise all the way to the stop (a feathering propeller's
+    // tables fall to zero power at the feather angle).
+    const double g_lo = g(t.min_pitch);
+    pitch = t.max_pitch;
+    rpm = -1.0;
     if (g_lo <= 0.0) {  // too little power even at fine pitch: underspeed on the stop
       pitch = t.min_pitch;
-      rpm = settle_rpm(p, governed, pitch);
-    } else if (g_hi >= 0.0) {  // overspeed even at coarse pitch
-      pitch = t.max_pitch;
-      rpm = settle_rpm(p, governed, pitch);
     } else {
-      pitch = root(g, t.min_pitch, t.max_pitch, g_lo, g_hi);
-      rpm = governed;
+      const int n = std::max(1, static_cast<int>(std::ceil((t.max_pitch - t.min_pitch) / 2.5)));
+      double a = t.min_pitch, ga = g_lo;
+      for (int k = 1; k <= n && rpm < 0.0; ++k) {
+        const double b = t.min_pitch + (t.max_pitch - t.min_pitch) * k / n, gb = g(b);
+        if (gb <= 0.0) {
+          pitch = gb == 0.0 ? b : root(g, a, b, ga, gb);
+          rpm = governed;
+        }
+        a = b;
+        ga = gb;
+      }
     }
+    if (rpm < 0.0) rpm = settle_rpm(p, governed, pitch);  // on a stop: the RPM it settles at
   } else {
     rpm = settle_rpm(p, rpm, pitch);
   }

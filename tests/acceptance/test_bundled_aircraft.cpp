@@ -66,7 +66,6 @@ TEST(BundledBigStik, Loads) {
 // fuel, q 11.25 psf): the elevator angle moves 11 rad per unit CL here, so it is checked
 // through the balance rather than on its own. Checked with main's trim on the model with a
 // stand-in thrust: alpha 1.542 deg, elevator -7.50 deg.
-// Known failing, see the issue-6 note: trims with the real engines and FCS not yet tuned.
 TEST(BundledBigStik, TrimsAtCruiseAsTheCoefficientsPredict) {
   CommandResult r;
   Table t = fly("bigstik_aileron_roll.xml", "--end-time=4.9", r);
@@ -86,7 +85,6 @@ TEST(BundledBigStik, TrimsAtCruiseAsTheCoefficientsPredict) {
 // The whole 15 s manoeuvre: full aileron for 1.5 s rolls at several hundred deg/s (steady
 // p = -Cl_da da / Cl_p x 2V/b = 0.2 x 0.436 / 0.41 x 2 x 98 / 6.709 = 6.2 rad/s), then the
 // wings leveller brings the wings back level.
-// Known failing, see the issue-6 note: trims with the real engines and FCS not yet tuned.
 TEST(BundledBigStik, FliesItsStudy) {
   CommandResult r;
   Table t = fly("bigstik_aileron_roll.xml", "", r);
@@ -108,8 +106,7 @@ TEST(BundledP2006T, Loads) {
 // below full, alpha within a degree of the aerodynamic estimate (0.3 deg from CL 0.28 with
 // CL0 0.25) and a small nose-up elevator (the thrust line 0.64 m above the CG pitches nose
 // down, about -0.6 deg more than the glide trim of -0.7 deg).
-// Known failing, see the issue-6 note: trims with the real engines and FCS not yet tuned.
-TEST(BundledP2006T, DISABLED_TrimsAtCruise) {
+TEST(BundledP2006T, TrimsAtCruise) {
   CommandResult r;
   Table t = fly("p2006t_elevator_step.xml", "--end-time=0.04", r);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -120,8 +117,7 @@ TEST(BundledP2006T, DISABLED_TrimsAtCruise) {
   EXPECT_LT(last(t, "fcs/throttle-cmd-norm"), 1.0);
 }
 
-// Known failing, see the issue-6 note: trims with the real engines and FCS not yet tuned.
-TEST(BundledP2006T, DISABLED_FliesItsStudy) {
+TEST(BundledP2006T, FliesItsStudy) {
   CommandResult r;
   Table t = fly("p2006t_elevator_step.xml", "", r);
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -12,6 +12,33 @@
   <!-- JSBSim has per-side aileron positions only; one symmetric aileron angle is ours. -->
   <property> fcs/aileron-pos-rad </property>
 
+  <!-- Altitude-compensating carburettors (Rotax 912: Bing constant-depression carburettors,
+       no mixture lever): the mixture JSBSim's piston model sees is the command times the
+       pressure ratio, which keeps the fuel-air ratio of a full-rich mixture (1.3 x
+       stoichiometric at sea level) at every altitude. -->
+  <channel name="Carburettors">
+    <fcs_function name="fcs/carburettor-mixture-0">
+      <function>
+        <product>
+          <property> fcs/mixture-cmd-norm </property>
+          <property> atmosphere/P-psf </property>
+          <value> 4.7254e-4 </value> <!-- 1 / 2116.22 psf -->
+        </product>
+      </function>
+      <output> fcs/mixture-pos-norm </output>
+    </fcs_function>
+    <fcs_function name="fcs/carburettor-mixture-1">
+      <function>
+        <product>
+          <property> fcs/mixture-cmd-norm[1] </property>
+          <property> atmosphere/P-psf </property>
+          <value> 4.7254e-4 </value>
+        </product>
+      </function>
+      <output> fcs/mixture-pos-norm[1] </output>
+    </fcs_function>
+  </channel>
+
   <channel name="Pitch">
     <summer name="fcs/pitch-trim-sum">
       <input> fcs/elevator-cmd-norm </input>
