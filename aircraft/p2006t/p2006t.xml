@@ -33,14 +33,21 @@
       * Neutral point 42% MAC (wing-tail 52%, less 6% for fuselage and the two nacelles ahead
         of the wing, DATCOM 4.3): Cm_alpha about AERORP = -5.2 (0.42 - 0.36) = -0.31 /rad.
         Cm0 0.03 trims cruise (CL 0.28) at mid CG with about -1 deg of elevator.
-      * Drag: parabolic polar CD0 + k CL^2 fitted to the certification figures with the
-        published propeller efficiency (0.826): max speed 154 kt (CD 0.0261 at CL 0.204) and
-        the pair of climb figures, which together fix the minimum power required (22,100
-        ft lbf/s at 120 ft/s, CD 0.068 at CL 0.96): CD0 0.0241, k 0.0473 (e = 0.765). The
-        cruise figures then come within 1% and 3% of speed. Gear down adds 0.015; flaps 0.06 at
-        35 deg; sideslip 0.2 beta^2 (one engine out). The knobs are properties
-        (aero/p2006t/CD0, k, Cm0 in Systems/p2006t_fcs.xml) for re-tuning once propulsion and
-        trim can check the figures.
+      * Drag: parabolic polar CD0 + k CL^2. First estimate, fitted by hand to the figures with
+        the published propeller efficiency (0.826) and 95.3 hp: CD0 0.0241, k 0.0473 (e =
+        0.765). Re-tuned with the model's own trims (engines, governors and propellers
+        settled; tests/acceptance/test_bundled_p2006t_performance.cpp) at 98.5 hp: CD0 0.0260,
+        k 0.050 (e = 0.72, which includes the nacelles' and trim's lift-dependent drag).
+        Method: CD0 moves every high-speed figure alike, so it was set by the three
+        (max speed 154 kt at full power: 153.0 kt; cruise at 75% and 7000 ft: 144.4 kt,
+        published 145; at 65% and 9000 ft: 138.2 kt, published 135); k then by the climbs,
+        taken at maximum continuous power (5500 rpm, the power a climb to altitude may hold):
+        all engines 1210 ft/min and one engine out 350 ft/min. Measured figures are in the
+        test file. The published service ceiling (12,800 ft, 100 ft/min) cannot be met with
+        the other figures by a normally aspirated engine: with a lapse in power of the
+        density's order, the measured best climb there is about 550 ft/min.
+        Gear down adds 0.015; flaps 0.06 at 35 deg; sideslip 0.2 beta^2 (one engine out).
+        The knobs are properties (aero/p2006t/CD0, k, Cm0 in Systems/p2006t_fcs.xml).
       * Lateral-directional: the published vertical tail (1.01 m^2 at 1.04 m) has a volume
         coefficient of 0.006, a tenth of any flying twin's, so it cannot be used to estimate
         Cn_beta; these derivatives are the Cessna 310's (Roskam, ref. 2), a twin of the same

@@ -11,13 +11,14 @@
     <event name="trim">
       <condition> simulation/sim-time-sec ge 0 </condition>
       <set name="gear/gear-cmd-norm" value="0"/>
-      <!-- Cruise settings: propellers governed at 5500 engine rpm (fcs/advance-cmd-norm 0.8:
-           1800 + 0.8 x 588 = 2270 propeller rpm, 2.43:1), and the trim started from 0.8
+      <!-- Cruise settings: propellers governed at 5800 engine rpm (fcs/advance-cmd-norm 1:
+           2388 propeller rpm, 2.43:1; at 5500 rpm full throttle at 7000 ft gives 74 hp, just
+           short of the 145 kt cruise), as the performance checks; the trim started from 0.8
            throttle on both engines: below about half throttle the piston model's power
            falls faster than the propeller's, and a trim started at idle can stop there
            with the two throttles apart. -->
-      <set name="fcs/advance-cmd-norm" value="0.8"/>
-      <set name="fcs/advance-cmd-norm[1]" value="0.8"/>
+      <set name="fcs/advance-cmd-norm" value="1"/>
+      <set name="fcs/advance-cmd-norm[1]" value="1"/>
       <set name="fcs/throttle-cmd-norm" value="0.8"/>
       <set name="fcs/throttle-cmd-norm[1]" value="0.8"/>
       <set name="simulation/do_simple_trim" value="1"/>

@@ -6,8 +6,10 @@
   Also the tuning knobs of the drag polar and pitching moment (see p2006t.xml).
 -->
 <system name="p2006t-fcs">
-  <property value="0.0241"> aero/p2006t/CD0 </property>
-  <property value="0.0473"> aero/p2006t/k </property>
+  <!-- Re-tuned with trim against the certification figures (p2006t.xml, Drag): CD0 0.0260 and
+       k 0.050, from the first estimate 0.0241 / 0.0473. -->
+  <property value="0.0260"> aero/p2006t/CD0 </property>
+  <property value="0.050"> aero/p2006t/k </property>
   <property value="0.03"> aero/p2006t/Cm0 </property>
   <!-- JSBSim has per-side aileron positions only; one symmetric aileron angle is ours. -->
   <property> fcs/aileron-pos-rad </property>
@@ -36,6 +38,28 @@
         </product>
       </function>
       <output> fcs/mixture-pos-norm[1] </output>
+    </fcs_function>
+  </channel>
+
+  <!-- Throttle levers held together (ours): with fcs/throttle-link-norm = 1 the right engine
+       takes the left lever, so a symmetric trim has one throttle (trim-symmetric.xml) and
+       cannot trade a throttle split against rudder and bank. 0 (default): independent. -->
+  <property value="0"> fcs/throttle-link-norm </property>
+  <channel name="Throttle link">
+    <fcs_function name="fcs/throttle-linked-1">
+      <function>
+        <sum>
+          <product>
+            <property> fcs/throttle-link-norm </property>
+            <property> fcs/throttle-cmd-norm </property>
+          </product>
+          <product>
+            <difference> <value> 1 </value> <property> fcs/throttle-link-norm </property> </difference>
+            <property> fcs/throttle-cmd-norm[1] </property>
+          </product>
+        </sum>
+      </function>
+      <output> fcs/throttle-pos-norm[1] </output>
     </fcs_function>
   </channel>
 
