@@ -194,10 +194,32 @@ def time_histories(rep):
     rep.doc.para(f"{len(runs)} runs with time histories; bands are the 5/50/95% percentiles across runs "
                  f"present at each time; drawn runs: {', '.join(str(r) for r in drawn)} (red = failed).")
     for c, name in enumerate(channels[:MAX_CHANNELS]):
-        stack = np.vstack([stats.on_grid(series[r], c + 1, grid) for r in runs])
+        period = wrap_period(name)
+        stack = np.vstack([stats.on_grid(unwrapped(series[r], c + 1, period), c + 1, grid) for r in runs])
         rows = [(r, runs.index(r)) for r in drawn]
         unit = unit_from_name(name)
-        rep.doc.figure(figures.envelope(grid, stack, rows, rep.failed(), name, unit, rep.outdir, c), name)
+        caption = name if period is None else f"{name}, unwrapped (turns past 180 deg add up)"
+        rep.doc.figure(figures.envelope(grid, stack, rows, rep.failed(), name, unit, rep.outdir, c), caption)
+
+
+def wrap_period(name):
+    """Roll and heading angles wrap at +-180 deg (JSBSim's phi, psi): their period, else None.
+    Percentiles across runs of a wrapped angle mix +179 and -179; unwrapped they do not."""
+    leaf = name.rsplit("/", 1)[-1]
+    if not (leaf.startswith(("phi-", "psi-")) or "heading" in leaf):
+        return None
+    return 360.0 if leaf.endswith("-deg") else (2 * np.pi if leaf.endswith("-rad") else None)
+
+
+def unwrapped(a, col, period):
+    if period is None or a.shape[0] < 2:
+        return a
+    out = np.array(a, dtype=float, copy=True)
+    x = out[:, col]
+    ok = np.isfinite(x)
+    x[ok] = np.unwrap(x[ok], period=period)
+    out[:, col] = x
+    return out
 
 
 def unit_from_name(name):
