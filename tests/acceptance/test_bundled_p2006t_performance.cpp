@@ -40,8 +40,9 @@ struct Trim {
 
 // Level or climbing trim at vt [kt], altitude [ft], flight-path angle [rad], gear up, propellers
 // at maximum rpm, started from 0.8 throttle (the trim starts from the current controls; at low
-// throttle the piston model's power falls faster than the propeller's and a trim can stop there). The engine's power is monitored as a target of huge tolerance, whose
-// residual is then the power itself.
+// throttle the piston model's power falls faster than the propeller's and a trim can stop there).
+// The engine's power is monitored as a target of huge tolerance, whose residual is then the power
+// itself.
 Trim trim(double vt_kt, double alt_ft, double gamma, const std::string& extra = "") {
   std::ostringstream c;
   c.precision(10);
@@ -77,7 +78,8 @@ double climb_gamma(double roc_fpm, double vt_kt) {
 // Climbs at maximum continuous power: 5500 rpm (the Rotax 912 S's limit beyond 5 minutes at
 // 5800), propellers governed at 2270 rpm (fcs/advance-cmd-norm 0.8).
 bool climbs(double roc_fpm, double alt_ft, const std::string& extra) {
-  const std::string mcp = " --property=fcs/advance-cmd-norm=0.8 --property=fcs/advance-cmd-norm[1]=0.8 ";
+  const std::string mcp =
+      " --property=fcs/advance-cmd-norm=0.8 --property=fcs/advance-cmd-norm[1]=0.8 ";
   for (double v = 70.0; v <= 100.0; v += 5.0)
     if (holds(trim(v, alt_ft, climb_gamma(roc_fpm, v), gear_up() + mcp + extra))) return true;
   return false;
