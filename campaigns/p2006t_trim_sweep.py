@@ -7,7 +7,7 @@ matrices and the modes in an archive of the campaign layout (reports/README.md),
 `sortie report ARCHIVE` tabulates the trims and draws the eigenvalue map.
 
     /usr/bin/python3 campaigns/p2006t_trim_sweep.py [--sortie build/cli/sortie] [--output F.h5]
-        [--speeds 70:150:10] [--cgs 16.5,20,24,27.5,31] [--altitude 5000]
+        [--speeds 70:140:10] [--cgs 16.5,20,24,27.5,31] [--altitude 5000]
 
 CG: the certified range is 16.5-31% MAC (MAC leading edge at x = 2.81 m, MAC 1.36 m, see
 aircraft/p2006t/p2006t.xml). At MTOW the sweep moves the 96 kg REAR_PASSENGERS point mass
@@ -34,7 +34,8 @@ LEMAC_M, MAC_M = 2.81, 1.36
 KTS_TO_FPS = 1.6878098571
 INPUT_FILES = ["aircraft/p2006t/p2006t.xml", "aircraft/p2006t/Systems/p2006t_fcs.xml",
                "aircraft/p2006t/Rotax_912S3.xml", "aircraft/p2006t/MTV-21-A-C-F.xml",
-               "aircraft/p2006t/cruise_init.xml", "campaigns/p2006t_trim_sweep.py"]
+               "aircraft/p2006t/cruise_init.xml", "aircraft/p2006t/trim-symmetric.xml",
+               "campaigns/p2006t_trim_sweep.py"]
 
 
 def pax_x_in(cg_mac_pct):
@@ -53,7 +54,14 @@ def linearize(sortie, vt_kts, cg, altitude, root=REPO):
     cmd = [sortie, "linearize", f"--root={root}", "--aircraft=p2006t", "--initfile=cruise_init",
            f"--vt={vt_kts * KTS_TO_FPS:.6f}", f"--altitude={altitude}",
            "--property=gear/gear-cmd-norm=0", "--property=gear/gear-pos-norm=0",
-           f"--property=inertia/pointmass-location-X-inches[2]={pax_x_in(cg):.4f}", "--json"]
+           f"--property=inertia/pointmass-location-X-inches[2]={pax_x_in(cg):.4f}",
+           # Propellers at 5800 rpm, both engines on one lever (aircraft/p2006t/trim-symmetric.xml),
+           # the trim started from 0.8 throttle (it starts from the current controls).
+           "--property=fcs/advance-cmd-norm=1", "--property=fcs/advance-cmd-norm[1]=1",
+           "--property=fcs/mixture-cmd-norm=1", "--property=fcs/mixture-cmd-norm[1]=1",
+           "--property=fcs/throttle-cmd-norm=0.8", "--property=fcs/throttle-cmd-norm[1]=0.8",
+           "--spec=aircraft/p2006t/trim-symmetric.xml", "--property=fcs/throttle-link-norm=1",
+           "--json"]
     p = subprocess.run(cmd, capture_output=True, text=True, cwd=REPO)
     if p.returncode != 0:
         msg = (p.stderr.strip() or p.stdout.strip() or f"exit {p.returncode}").splitlines()
@@ -132,7 +140,7 @@ def main(argv):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--sortie", default=os.path.join(REPO, "build", "cli", "sortie"))
     p.add_argument("--output", default=os.path.join(REPO, "out", "p2006t-trim-sweep.h5"))
-    p.add_argument("--speeds", default="70:150:10", help="KTAS start:stop:step")
+    p.add_argument("--speeds", default="70:140:10", help="KTAS start:stop:step (150 kt is past full power at 5000 ft)")
     p.add_argument("--cgs", default="16.5,20,24,27.5,31", help="CG stations, % MAC")
     p.add_argument("--altitude", type=float, default=5000.0, help="ft")
     p.add_argument("--root", default=REPO, help="JSBSim root holding aircraft/p2006t (default: this checkout)")
