@@ -60,16 +60,21 @@
     <metric name="altitude loss" unit="ft" kind="max">
       <function> <difference> <property> study/h0-ft </property> <property> position/h-sl-ft </property> </difference> </function>
     </metric>
-    <metric name="time wings level" unit="s" kind="time_of_event">
-      <event>
-        <test logic="AND">
-          simulation/sim-time-sec ge 6.5
-          attitude/phi-deg lt 5
-          attitude/phi-deg gt -5
-          velocities/p-rad_sec lt 0.1
-          velocities/p-rad_sec gt -0.1
-        </test>
-      </event>
+    <!-- Time from the ailerons' return to neutral (6.5 s) until the wings are level for good
+         (|phi| < 5 deg and |p| < 0.1 rad/s from then on): the last time they were not. (The
+         first time they were is a poor measure: a run that has rolled 360 deg passes wings
+         level with the roll rate crossing zero.) -->
+    <metric name="time to wings level" unit="s" kind="max">
+      <function>
+        <ifthen>
+          <or>
+            <gt> <abs> <property> attitude/phi-deg </property> </abs> <value> 5 </value> </gt>
+            <gt> <abs> <property> velocities/p-rad_sec </property> </abs> <value> 0.1 </value> </gt>
+          </or>
+          <difference> <property> simulation/sim-time-sec </property> <value> 6.5 </value> </difference>
+          <value> 0 </value>
+        </ifthen>
+      </function>
     </metric>
   </metrics>
 
