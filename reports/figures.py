@@ -74,8 +74,11 @@ def metric(values, ok_mask, name, unit, outdir, index):
     else:
         allv = values[finite]
         bins = np.histogram_bin_edges(allv, bins=min(40, max(5, int(math.sqrt(allv.size)) + 1)))
+        # Failed runs without a value (a run that never flew) are counted, not drawn.
+        missing = int((~finite & ~ok_mask).sum())
+        failed = f"failed ({bad.size})" if not missing else f"failed ({bad.size}; {missing} without a value)"
         ax1.hist([good, bad], bins=bins, stacked=True, color=[OK_COLOUR, FAIL_COLOUR],
-                 label=[f"ok ({good.size})", f"failed ({bad.size})"])
+                 label=[f"ok ({good.size})", failed])
         ax1.legend(fontsize=8)
         xs = np.sort(allv)
         ps = np.arange(1, xs.size + 1) / xs.size
