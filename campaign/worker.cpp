@@ -1,5 +1,6 @@
 #include "campaign/worker.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -265,6 +266,13 @@ RunResult Worker::run(int index, const std::vector<double>& values) {
           std::chrono::duration<double>(Clock::now() - t0).count() > w.spec.wall_time_limit_s)
         return finish(kTimeout, "wall-time limit of " + std::to_string(w.spec.wall_time_limit_s) +
                                     " s reached at t = " + std::to_string(s.t) + " s");
+    }
+    // A failed do_simple_trim terminates the script (as in JSBSim); the run did not fly.
+    // Its metrics are absent (NaN), not the values of the untrimmed first frame.
+    if (w.sim.status_message().rfind("trim failed", 0) == 0) {
+      RunResult out = finish(kError, w.sim.status_message());
+      std::fill(out.metrics.begin(), out.metrics.end(), kNaN);
+      return out;
     }
     const int code = code_of(w.sim.last_status());
     if (code != kOk) return finish(code, w.sim.status_message());

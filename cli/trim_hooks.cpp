@@ -1,30 +1,14 @@
 #include "cli/trim_hooks.h"
 
-#include <sstream>
+#include <exception>
 
 #include "linearize/linearize.h"
-#include "trim/simple_trim.h"
+#include "trim/script_hook.h"
 
 namespace sortie::cli {
 
-namespace {
-
-std::string do_trim(Simulation& sim, int mode, double nlf) {
-  const trim::SimpleTrim t = trim::simple_trim(sim, mode, nlf);
-  if (t.mode.empty()) return t.reason;
-  const trim::TrimResult& r = t.result;
-  std::ostringstream os;
-  os << "\n  Trim (" << t.mode << ") " << (r.converged ? "successful" : "FAILED") << ": "
-     << r.iterations << " evaluations, " << r.seconds << " s\n";
-  for (const auto& [n, v] : r.variables) os << "    " << n << " = " << v << "\n";
-  if (sim.console) sim.console(os.str());
-  return t.reason;
-}
-
-}  // namespace
-
 void install_trim_hooks(Simulation& sim, const std::filesystem::path& out_dir) {
-  sim.on_trim = [](Simulation& s, int mode, double nlf) { return do_trim(s, mode, nlf); };
+  sim.on_trim = trim::trim_simulation;
   sim.on_linearize = [out_dir](Simulation& s, int) {
     try {
       const lin::StateSpace ss = lin::linearize(s.model(), s.state(), lin::Selection{});
