@@ -95,7 +95,7 @@ TrimArgs parse(const std::vector<std::string>& args) {
     } else if ((v = opt(a, "--var"))) {  // name:lower:upper[:initial]
       auto p = split(*v, ':');
       if (p.size() < 3) throw std::invalid_argument("--var needs name:lower:upper[:initial]");
-      trim::Variable x{p[0], num(p[1], "--var"), num(p[2], "--var"), {}};
+      trim::Variable x{p[0], num(p[1], "--var"), num(p[2], "--var"), {}, {}};
       if (p.size() > 3) x.initial = num(p[3], "--var");
       t.vars.push_back(x);
     } else if ((v = opt(a, "--target"))) {  // name=value[:tolerance]

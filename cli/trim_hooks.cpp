@@ -3,6 +3,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "libfdm/sim/dynamics.h"
 #include "libfdm/sim/propagate.h"
 #include "linearize/linearize.h"
 #include "trim/trim.h"
@@ -30,13 +31,27 @@ const char* mode_name(int mode) {
   }
 }
 
+// JSBSim trims a copy of its initial conditions (FGTrim's fgic): the position, airspeed,
+// flight-path angle, heading and bank come from the IC with the body rates zeroed, while
+// engines, tanks, FCS and time keep their current state.
+State trim_base(const Simulation& sim) {
+  const Model& m = sim.model();
+  State base = sim.state();
+  InitialConditions ic = sim.initial_conditions();
+  ic.pqr_rad_s.setZero();
+  apply_initial_conditions(m, ic, base);
+  evaluate(m, base, Discrete::kSteady);
+  return base;
+}
+
 std::string do_trim(Simulation& sim, int mode, double nlf) {
   const char* name = mode_name(mode);
   if (!name) return "unknown trim mode " + std::to_string(mode);
   const Model& m = sim.model();
   try {
-    const trim::TrimSpec spec = trim::preset(m, sim.state(), name, nlf);
-    const trim::TrimResult r = trim::solve(m, sim.state(), spec);
+    const State base = trim_base(sim);
+    const trim::TrimSpec spec = trim::jsbsim_preset(m, base, mode, nlf);
+    const trim::TrimResult r = trim::solve(m, base, spec);
     std::ostringstream os;
     os << "\n  Trim (" << name << ") " << (r.converged ? "successful" : "FAILED") << ": "
        << r.iterations << " evaluations, " << r.seconds << " s\n";

@@ -1,5 +1,5 @@
 // The operating point <-> EOM state map: air-relative speed and angles, Euler attitude and rates
-// over the local NED frame, altitude along the radius (latitude and longitude kept).
+// over the local NED frame, altitude above the ellipsoid (latitude and longitude kept).
 #include <cmath>
 
 #include "libfdm/model/geodesy.h"
@@ -32,8 +32,10 @@ void apply_operating_point(const Model& m, const OperatingPoint& op, State& s) {
   const CoreSlots& k = m.s;
   const Vector3d omega(0.0, 0.0, m.planet.rotation_rad_s);
   const Matrix3d Ti2ec = eci_to_ecef(s.x.epa);
-  Vector3d r_ecef = Ti2ec * s.x.r_eci;
-  r_ecef *= (sea_level_radius(r_ecef, m.planet) + op.h_sl_ft) / r_ecef.norm();
+  // position/h-sl-ft is the height above the ellipsoid along the geodetic normal.
+  Geodetic g = ecef_to_geodetic(Ti2ec * s.x.r_eci, m.planet);
+  g.h_ft = op.h_sl_ft;
+  const Vector3d r_ecef = geodetic_to_ecef(g, m.planet);
   s.x.r_eci = Ti2ec.transpose() * r_ecef;
   const Matrix3d Tec2l = ned_to_ecef(r_ecef, m.planet).transpose();
   const Matrix3d Tl2b = quat_to_matrix(euler_to_quat(op.phi, op.theta, op.psi));

@@ -60,6 +60,7 @@ Problem::Problem(const Model& m, const State& base, const TrimSpec& spec)
     s.name = v.name;
     s.op = op_index(v.name);
     if (s.op < 0) s.prop = find_property(m, v.name, true);
+    for (const auto& a : v.also) s.also.push_back(find_property(m, a, true));
     if (!(v.upper > v.lower))
       throw std::invalid_argument("trim: variable \"" + v.name + "\" needs lower < upper");
     s.lo = v.lower;
@@ -87,7 +88,7 @@ Problem::Problem(const Model& m, const State& base, const TrimSpec& spec)
     targets_.push_back(s);
   };
   for (const auto& v : spec.variables) add_var(v);
-  for (const auto& x : spec.states) add_var({x.value, x.lower, x.upper, {}});
+  for (const auto& x : spec.states) add_var({x.value, x.lower, x.upper, {}, {}});
   for (const auto& t : spec.targets) add_target(t, std::max(t.tolerance * 1e4, 1e-3));
   for (const auto& x : spec.states) add_target({x.rate, 0.0, 1e-6}, 1.0);
   if (vars_.empty()) throw std::invalid_argument("trim: no free variables");
@@ -108,6 +109,7 @@ void Problem::set(const double* xs) {
       *op_field(op_, vars_[i].op) = x;
     else
       work_.v[vars_[i].prop] = x;
+    for (PropId a : vars_[i].also) work_.v[a] = x;
   }
   apply_operating_point(m_, op_, work_);
 }

@@ -13,6 +13,7 @@ struct VarSlot {
   std::string name;
   int op = -1;  // 0 alpha, 1 beta, 2 phi, 3 theta; -1: a property
   PropId prop = kNoProp;
+  std::vector<PropId> also;  // properties written with the same value
   double lo = 0.0, hi = 1.0;
   double initial = 0.0;  // unscaled
 };

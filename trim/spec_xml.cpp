@@ -58,6 +58,7 @@ TrimSpec parse_trim_element(const Element& el, const Model& m, const State& base
     Variable x{v->attr_or("name", ""),
                v->attr_number_or("lower", -1.0),
                v->attr_number_or("upper", 1.0),
+               {},
                {}};
     if (x.name.empty()) v->fail("<variable> needs name=");
     if (v->has_attr("initial")) x.initial = v->attr_number("initial");

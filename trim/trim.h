@@ -42,6 +42,7 @@ struct Variable {
   std::string name;  // "alpha", "beta", "phi", "theta" or a writable property
   double lower = -1.0, upper = 1.0;
   std::optional<double> initial;  // default: the base state's value
+  std::vector<std::string> also;  // writable properties that take the same value (throttles)
 };
 
 struct Target {
@@ -74,9 +75,17 @@ struct TrimSpec {
 
 // JSBSim's trim modes on this specification (longitudinal, full, pullup, turn; ground needs
 // the gear of issue 3 and throws). target_nlf: JSBSim's <targetNlf> for pullup and turn.
+// All engines' throttles move together (one variable), as in JSBSim.
 // Throws std::invalid_argument for an unknown mode or missing controls.
 TrimSpec preset(const Model& m, const State& base, const std::string& mode,
                 double target_nlf = 1.0);
+
+// JSBSim's FGTrim set-up for simulation/do_simple_trim (0 longitudinal, 1 full, 3 pullup,
+// 4 custom = full, 5 turn) from `base` holding the initial conditions (JSBSim trims its IC
+// copy): the pitch trim command instead of the elevator when the model has one, the bank angle
+// held at the IC's in longitudinal and turn modes (free within +-30 deg of it in full mode),
+// and in a turn the IC's bank with psidot = g tan(phi) / vt and beta free.
+TrimSpec jsbsim_preset(const Model& m, const State& base, int jsbsim_mode, double target_nlf);
 
 struct TrimResult {
   bool converged = false;

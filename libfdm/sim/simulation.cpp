@@ -1,7 +1,5 @@
 #include "libfdm/sim/simulation.h"
 
-#include "libfdm/sim/propulsion_run.h"
-
 #include <cmath>
 
 #include "libfdm/model/airspeed.h"
@@ -12,6 +10,7 @@
 #include "libfdm/sim/ground_run.h"
 #include "libfdm/sim/load.h"
 #include "libfdm/sim/propagate.h"
+#include "libfdm/sim/propulsion_run.h"
 #include "libfdm/sim/winds.h"
 
 namespace sortie {
@@ -48,6 +47,15 @@ IcEnvironment make_ic_environment(const Planet& planet) {
   return env;
 }
 
+Element read_root(const fs::path& file, const char* expected) {
+  Element e = parse_xml_file(file);
+  if (e.name != expected)
+    e.fail("<" + e.name + "> found where <" + std::string(expected) + "> was expected");
+  return e;
+}
+
+}  // namespace
+
 // JSBSim's FGPropagate::SetInitialState and FGWinds::SetWindNED from the initial conditions.
 void apply_initial_conditions(const Model& m, const InitialConditions& ic, State& s) {
   const Eigen::Vector3d omega(0.0, 0.0, m.planet.rotation_rad_s);
@@ -68,15 +76,6 @@ void apply_initial_conditions(const Model& m, const InitialConditions& ic, State
   start.h_ft = 0.0;
   s.start = {start.lon_rad, start.lat_rad, geodetic_to_ecef(start, m.planet)};
 }
-
-Element read_root(const fs::path& file, const char* expected) {
-  Element e = parse_xml_file(file);
-  if (e.name != expected)
-    e.fail("<" + e.name + "> found where <" + std::string(expected) + "> was expected");
-  return e;
-}
-
-}  // namespace
 
 Simulation Simulation::load(const RunOptions& o) {
   Simulation sim;

@@ -70,7 +70,7 @@ trim::TrimSpec f16_spec(const Case& c) {
   s.phidot = c.at("roll_rate");
   if (s.psidot != 0.0) {
     // Coordinated turn: bank free, no body side force (Ny = 0).
-    s.variables.push_back({"phi", -1.55, 1.55, 1.0});
+    s.variables.push_back({"phi", -1.55, 1.55, 1.0, {}});
     s.targets.push_back({"accelerations/Ny", 0.0, 1e-9});
   } else {
     s.phi = 0.0;
