@@ -1,5 +1,7 @@
 #include "libfdm/sim/simulation.h"
 
+#include "libfdm/sim/propulsion_run.h"
+
 #include <cmath>
 
 #include "libfdm/model/airspeed.h"
@@ -10,7 +12,6 @@
 #include "libfdm/sim/ground_run.h"
 #include "libfdm/sim/load.h"
 #include "libfdm/sim/propagate.h"
-#include "libfdm/sim/propulsion_run.h"
 #include "libfdm/sim/winds.h"
 
 namespace sortie {
@@ -47,13 +48,6 @@ IcEnvironment make_ic_environment(const Planet& planet) {
   return env;
 }
 
-Element read_root(const fs::path& file, const char* expected) {
-  Element e = parse_xml_file(file);
-  if (e.name != expected)
-    e.fail("<" + e.name + "> found where <" + std::string(expected) + "> was expected");
-  return e;
-}
-
 }  // namespace
 
 // JSBSim's FGPropagate::SetInitialState and FGWinds::SetWindNED from the initial conditions.
@@ -76,6 +70,17 @@ void apply_initial_conditions(const Model& m, const InitialConditions& ic, State
   start.h_ft = 0.0;
   s.start = {start.lon_rad, start.lat_rad, geodetic_to_ecef(start, m.planet)};
 }
+
+namespace {
+
+Element read_root(const fs::path& file, const char* expected) {
+  Element e = parse_xml_file(file);
+  if (e.name != expected)
+    e.fail("<" + e.name + "> found where <" + std::string(expected) + "> was expected");
+  return e;
+}
+
+}  // namespace
 
 Simulation Simulation::load(const RunOptions& o) {
   Simulation sim;

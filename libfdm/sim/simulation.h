@@ -2,8 +2,8 @@
 // A loaded run: the const Model, the parsed script and outputs, and the State that changes.
 // This is JSBSim's executive loop (RunIC, then Run() per frame) without its god object: each
 // frame calls the script, the integrator, the derivative function and the outputs in order.
-#include <deque>
 #include <filesystem>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -19,16 +19,16 @@
 namespace sortie {
 
 struct RunOptions {
-  std::filesystem::path root = ".";                  // --root
-  std::filesystem::path script;                      // --script (relative to root)
-  std::string aircraft;                              // --aircraft (when no script)
-  std::string initfile;                              // --initfile (overrides the script's)
+  std::filesystem::path root = ".";     // --root
+  std::filesystem::path script;         // --script (relative to root)
+  std::string aircraft;                 // --aircraft (when no script)
+  std::string initfile;                 // --initfile (overrides the script's)
   std::vector<std::filesystem::path> logdirectives;  // --logdirectivefile (relative to root)
-  std::filesystem::path output_dir;  // where outputs go; root when empty (as JSBSim)
-  std::optional<double> end_time;    // --end-time [s]
-  std::optional<double> dt;          // --simulation-rate (as dt) [s]
+  std::filesystem::path output_dir;     // where outputs go; root when empty (as JSBSim)
+  std::optional<double> end_time;       // --end-time [s]
+  std::optional<double> dt;             // --simulation-rate (as dt) [s]
   std::vector<std::pair<std::string, double>> properties;  // --property=name=value
-  bool outputs = true;  // false: parse output directives but write nothing
+  bool outputs = true;                  // false: parse output directives but write nothing
 };
 
 // Why a run stopped.

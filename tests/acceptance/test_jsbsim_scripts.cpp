@@ -53,12 +53,10 @@ TEST(JsbsimScripts, DISABLED_C1723) { check_script({"c1723", {"reference.csv"}, 
 TEST(JsbsimScripts, DISABLED_C172Cruise8KWithResets) {
   check_script({"c172_cruise_8K", {"reference.csv", "reference_0.csv", "reference_1.csv"}, kAll});
 }
-// Known failing, see the issue-3 note: the 737 trim leaves the engines at 0.62 throttle, JSBSim 0.93.
-TEST(JsbsimScripts, DISABLED_B737Cruise) {
+TEST(JsbsimScripts, B737Cruise) {
   check_script({"737_cruise", {"reference.csv", "737_cruise_output.csv"}, kAll});
 }
-// Known failing, see the issue-3 note: the 737 trim leaves the engines at 0.62 throttle, JSBSim 0.93.
-TEST(JsbsimScripts, DISABLED_B737SteadyTurnUpToLinearization) {
+TEST(JsbsimScripts, B737SteadyTurnUpToLinearization) {
   check_script({"737_cruise_steady_turn_linearize", {"reference.csv"}, kAll});
 }
 TEST(JsbsimScripts, F16Test) { check_script({"f16_test", {"reference.csv"}, 120.0}); }
