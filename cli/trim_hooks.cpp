@@ -6,6 +6,7 @@
 #include "libfdm/sim/dynamics.h"
 #include "libfdm/sim/propagate.h"
 #include "linearize/linearize.h"
+#include "trim/jsbsim_classic.h"
 #include "trim/trim.h"
 
 namespace sortie::cli {
@@ -44,11 +45,38 @@ State trim_base(const Simulation& sim) {
   return base;
 }
 
+std::string finish_trim(Simulation& sim, const State& trimmed) {
+  sim.state() = trimmed;
+  sim.state().v[sim.model().s.sim_trim_completed] = 1.0;
+  initialize_history(sim.state());
+  return {};
+}
+
+// JSBSim's own one-axis-at-a-time trim where it is reproduced, so that a script continues from
+// the state JSBSim reaches (its residuals included).
+std::string classic_trim(Simulation& sim, int mode) {
+  InitialConditions ic = sim.initial_conditions();
+  const trim::ClassicResult r = trim::classic_trim(sim.model(), sim.state(), ic, mode);
+  std::ostringstream os;
+  os << "\n  Trim (" << mode_name(mode) << ", JSBSim classic) "
+     << (r.converged ? "successful" : "FAILED") << ": " << r.iterations << " iterations, "
+     << r.evaluations << " evaluations, " << r.seconds << " s\n";
+  for (std::size_t i = 0; i < r.controls.size(); ++i)
+    os << "    " << r.controls[i].first << " = " << r.controls[i].second << "  ("
+       << r.residuals[i].first << " = " << r.residuals[i].second << ")\n";
+  os << "    theta = " << r.ic.theta_rad() << ", gamma = " << r.ic.gamma_rad()
+     << ", psi = " << r.ic.psi_rad() << ", beta = " << r.ic.beta_rad << " rad\n";
+  if (sim.console) sim.console(os.str());
+  if (!r.converged) return r.reason;
+  return finish_trim(sim, r.state);
+}
+
 std::string do_trim(Simulation& sim, int mode, double nlf) {
   const char* name = mode_name(mode);
   if (!name) return "unknown trim mode " + std::to_string(mode);
   const Model& m = sim.model();
   try {
+    if (trim::classic_supports(mode)) return classic_trim(sim, mode);
     const State base = trim_base(sim);
     const trim::TrimSpec spec = trim::jsbsim_preset(m, base, mode, nlf);
     const trim::TrimResult r = trim::solve(m, base, spec);
@@ -58,10 +86,7 @@ std::string do_trim(Simulation& sim, int mode, double nlf) {
     for (const auto& [n, v] : r.variables) os << "    " << n << " = " << v << "\n";
     if (sim.console) sim.console(os.str());
     if (!r.converged) return r.reason;
-    sim.state() = r.state;
-    sim.state().v[m.s.sim_trim_completed] = 1.0;
-    initialize_history(sim.state());
-    return {};
+    return finish_trim(sim, r.state);
   } catch (const std::invalid_argument& e) {
     return e.what();
   }

@@ -48,6 +48,9 @@ struct Tolerance {
   double abs_floor_deg = 0.0;       // further absolute floors for angle [deg] and
   double abs_floor_rad_s = 0.0;     // angular-rate [rad/s] columns
   double t_max = std::numeric_limits<double>::infinity();  // compare records up to this time
+  // Only the records up to t_max must exist on both sides (a run compared up to an event after
+  // which JSBSim writes records of its own, e.g. one per evaluation of its linearization).
+  bool prefix_only = false;
 };
 
 // Header, record count, times and every column within tolerance (EXPECTs, named by `label`).
