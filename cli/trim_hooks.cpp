@@ -67,7 +67,10 @@ std::string classic_trim(Simulation& sim, int mode) {
   os << "    theta = " << r.ic.theta_rad() << ", gamma = " << r.ic.gamma_rad()
      << ", psi = " << r.ic.psi_rad() << ", beta = " << r.ic.beta_rad << " rad\n";
   if (sim.console) sim.console(os.str());
-  if (!r.converged) return r.reason;
+  if (!r.converged) {
+    if (sim.console) sim.console("    " + r.reason + "; trying the NLopt trim\n");
+    return r.reason;
+  }
   return finish_trim(sim, r.state);
 }
 
@@ -76,7 +79,9 @@ std::string do_trim(Simulation& sim, int mode, double nlf) {
   if (!name) return "unknown trim mode " + std::to_string(mode);
   const Model& m = sim.model();
   try {
-    if (trim::classic_supports(mode)) return classic_trim(sim, mode);
+    // Where JSBSim's own trim fails (a model whose FCS ignores the pitch trim, a bracket it
+    // cannot find), the NLopt trim of the same mode on the elevator command takes over.
+    if (trim::classic_supports(mode) && classic_trim(sim, mode).empty()) return {};
     const State base = trim_base(sim);
     const trim::TrimSpec spec = trim::jsbsim_preset(m, base, mode, nlf);
     const trim::TrimResult r = trim::solve(m, base, spec);

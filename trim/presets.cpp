@@ -92,9 +92,8 @@ TrimSpec jsbsim_preset(const Model& m, const State& base, int mode, double targe
   const double g = gravity(m, base);
   const double vt = base.v[m.s.vt];
   const double phi = base.v[m.s.phi];
-  // FGTrimAxis tPitchTrim writes fcs/pitch-trim-cmd-norm, which JSBSim's FCS always has.
-  const char* pitch =
-      defined(m, "fcs/pitch-trim-cmd-norm") ? "fcs/pitch-trim-cmd-norm" : "fcs/elevator-cmd-norm";
+  // JSBSim trims fcs/pitch-trim-cmd-norm, which not every FCS reads: the elevator command here.
+  const char* pitch = "fcs/elevator-cmd-norm";
   switch (mode) {
     case 0:  // longitudinal: wdot/alpha, udot/throttle, qdot/pitch trim; the IC's bank kept
       add_longitudinal(m, base, s, pitch);

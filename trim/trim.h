@@ -82,7 +82,7 @@ TrimSpec preset(const Model& m, const State& base, const std::string& mode,
 
 // JSBSim's FGTrim set-up for simulation/do_simple_trim (0 longitudinal, 1 full, 3 pullup,
 // 4 custom = full, 5 turn) from `base` holding the initial conditions (JSBSim trims its IC
-// copy): the pitch trim command instead of the elevator when the model has one, the bank angle
+// copy): the elevator command where JSBSim moves the pitch trim, the bank angle
 // held at the IC's in longitudinal and turn modes (free within +-30 deg of it in full mode),
 // and in a turn the IC's bank with psidot = g tan(phi) / vt and beta free.
 TrimSpec jsbsim_preset(const Model& m, const State& base, int jsbsim_mode, double target_nlf);

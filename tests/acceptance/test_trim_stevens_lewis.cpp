@@ -49,13 +49,13 @@ trim::TrimSpec f16_spec(const Case& c) {
   s.vt_fps = c.at("vt");
   s.h_sl_ft = c.at("alt");
   s.psi = 0.0;
-  s.variables = {{"fcs/throttle-cmd-norm", 0.0, 1.2, 0.5},
-                 {"fcs/elevator-cmd-norm", -1.0, 1.0, 0.0},
-                 {"fcs/aileron-cmd-norm", -1.0, 1.0, 0.0},
-                 {"fcs/rudder-cmd-norm", -1.0, 1.0, 0.0},
-                 {"alpha", -0.17, 0.78, 0.05},
-                 {"beta", -0.5, 0.5, 0.0},
-                 {"theta", -1.5, 1.5, 0.05}};
+  s.variables = {{"fcs/throttle-cmd-norm", 0.0, 1.2, 0.5, {}},
+                 {"fcs/elevator-cmd-norm", -1.0, 1.0, 0.0, {}},
+                 {"fcs/aileron-cmd-norm", -1.0, 1.0, 0.0, {}},
+                 {"fcs/rudder-cmd-norm", -1.0, 1.0, 0.0, {}},
+                 {"alpha", -0.17, 0.78, 0.05, {}},
+                 {"beta", -0.5, 0.5, 0.0, {}},
+                 {"theta", -1.5, 1.5, 0.05, {}}};
   // The engine in steady state (propulsion/engine/steady = 1, the model's default): power =
   // TGEAR(throttle), the book's trim condition PDOT = 0.
   s.targets = {{"udot", 0.0, 1e-6},
