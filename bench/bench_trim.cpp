@@ -1,7 +1,9 @@
 // Median time per trim point and per linearization over an envelope sweep of the bundled
 // Stevens & Lewis F-16 (level flight, speed x altitude, each point warm-started from the
-// previous one), and the same points cold-started. c172x and 737 sweeps join when their
-// engines land (issue 3). Run: build/bench/bench_trim [points_per_axis]
+// previous one), and the same points cold-started; then the JSBSim 737 (two turbines) in
+// cruise from ../shared/reference/jsbsim: NLopt full trims over speed x altitude, warm-started,
+// JSBSim's classic trim (do_simple_trim) at the same points, and linearizations.
+// Run: build/bench/bench_trim [points_per_axis]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -9,8 +11,10 @@
 #include <vector>
 
 #include "libfdm/parse/element.h"
+#include "libfdm/sim/dynamics.h"
 #include "libfdm/sim/simulation.h"
 #include "linearize/linearize.h"
+#include "trim/jsbsim_classic.h"
 #include "trim/spec_xml.h"
 #include "trim/trim.h"
 
@@ -21,6 +25,68 @@ static double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
+}
+
+static double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// The 737 of 737_cruise.xml with its engines running, trimmed (full mode) over
+// h 20000..36000 ft x vt 650..800 ft/s.
+static int bench_737(int n) {
+  RunOptions o;
+  o.root = std::filesystem::path(SORTIE_REFERENCE_DIR) / "jsbsim";
+  o.aircraft = "737";
+  o.initfile = "cruise_init";
+  o.outputs = false;
+  Simulation sim = Simulation::load(o);
+  sim.run_ic();
+  const Model& m = sim.model();
+  for (const char* e : {"propulsion/engine[0]/set-running", "propulsion/engine[1]/set-running"})
+    sim.set_property(*m.props.find(e), 1.0);
+  sim.step();
+  std::vector<double> nlopt_t, classic_t, lin_t;
+  std::vector<double> evals;
+  int failed = 0, classic_failed = 0;
+  std::vector<std::pair<std::string, double>> warm;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      InitialConditions ic = sim.initial_conditions();
+      ic.set_h_sl_ft(sim.ic_environment(), 20000.0 + 16000.0 * i / std::max(1, n - 1));
+      ic.set_vt_fps(650.0 + 150.0 * j / std::max(1, n - 1));
+      ic.pqr_rad_s.setZero();
+      State base = sim.state();
+      apply_initial_conditions(m, ic, base);
+      evaluate(m, base, Discrete::kSteady);
+      trim::TrimSpec s = trim::jsbsim_preset(m, base, 1, 1.0);
+      for (auto& v : s.variables)
+        for (const auto& [name, x] : warm)
+          if (name == v.name) v.initial = x;
+      const trim::TrimResult r = trim::solve(m, base, s);
+      nlopt_t.push_back(r.seconds);
+      evals.push_back(r.iterations);
+      if (!r.converged) {
+        ++failed;
+        continue;
+      }
+      warm = r.variables;
+      const trim::ClassicResult c = trim::classic_trim(m, sim.state(), ic, 1);
+      classic_t.push_back(c.seconds);
+      classic_failed += !c.converged;
+      const auto t0 = Clock::now();
+      const lin::StateSpace ss = lin::linearize(m, r.state, lin::Selection{});
+      lin_t.push_back(seconds_since(t0));
+      (void)ss;
+    }
+  std::printf(
+      "# build/bench/bench_trim %d   (737 full trims, h 20000..36000 ft x vt 650..800 ft/s)\n", n);
+  std::printf("points %d, NLopt failed %d, classic failed %d\n", n * n, failed, classic_failed);
+  std::printf("median NLopt trim time, warm-started: %.3f ms (median %.0f evaluations)\n",
+              1e3 * median(nlopt_t), median(evals));
+  std::printf("median JSBSim-classic trim time (do_simple_trim): %.3f ms\n",
+              1e3 * median(classic_t));
+  std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
+  return failed;
 }
 
 int main(int argc, char** argv) {
@@ -70,5 +136,6 @@ int main(int argc, char** argv) {
               1e3 * median(warm_t), median(ev));
   std::printf("median trim time, cold-started: %.3f ms\n", 1e3 * median(cold_t));
   std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
-  return failed == 0 ? 0 : 1;
+  const int failed_737 = bench_737(std::max(2, n / 2));
+  return failed == 0 && failed_737 == 0 ? 0 : 1;
 }
