@@ -103,7 +103,13 @@ void install_trim_hooks(Simulation& sim, const std::filesystem::path& out_dir) {
   sim.on_trim = [](Simulation& s, int mode, double nlf) { return do_trim(s, mode, nlf); };
   sim.on_linearize = [out_dir](Simulation& s, int) {
     try {
-      const lin::StateSpace ss = lin::linearize(s.model(), s.state(), lin::Selection{});
+      // JSBSim's own scheme, so that the model and the state the run continues from are
+      // JSBSim's; `sortie linearize` offers the central-difference linearization.
+      State after;
+      const lin::StateSpace ss = lin::jsbsim_linearize(s.model(), s.state(), s.initial_conditions(),
+                                                       s.ic_environment(), &after);
+      s.state() = after;
+      initialize_history(s.state());
       const auto file = out_dir / (s.model().name + "_lin.sce");
       lin::write_sce(ss, file);
       if (s.console) s.console("\n  Linearization written to " + file.string() + "\n");

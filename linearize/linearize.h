@@ -5,15 +5,22 @@
 // never enters. Defaults are JSBSim's state set (Vt Alpha Theta Q Beta Phi P Psi R Latitude
 // Longitude Alt) and its four command inputs, with y = x, so results compare with JSBSim's.
 #include <Eigen/Dense>
+#include <array>
 #include <complex>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "libfdm/sim/initial_conditions.h"
 #include "libfdm/sim/model.h"
 #include "libfdm/sim/state.h"
 
 namespace sortie::lin {
+
+namespace detail {
+// Vt Alpha Theta Q Beta Phi P Psi R Latitude Longitude Alt rates of an evaluated state.
+std::array<double, 12> flight_rates(const Model& m, const State& s);
+}  // namespace detail
 
 struct Selection {
   // Flight states by JSBSim name (Vt Alpha Theta Q Beta Phi P Psi R Latitude Longitude Alt).
@@ -48,6 +55,18 @@ struct Mode {
 
 // Throws std::invalid_argument for unknown state names or properties.
 StateSpace linearize(const Model& m, const State& point, const Selection& sel);
+
+// JSBSim's FGLinearization / FGStateSpace scheme, for simulation/do_linearization parity: the
+// default 12 states and 4 command inputs written through the initial-condition setters into
+// `ic` (JSBSim writes its own IC, not the trim's copy), each point initialized from it and
+// evaluated with the engines settled, derivatives by its 4-point formula with an absolute step
+// of 1e-4 in each state's unit. JSBSim's setters re-derive the attitude (Alpha restores theta
+// and psi, Theta sets the flight-path angle theta - alpha, Beta keeps the heading), so the
+// state JSBSim linearizes about is not exactly the trimmed one and its partials hold other
+// things fixed than linearize() does. `point` supplies x0, u0 and everything else; `after`
+// (optional) receives the state JSBSim leaves behind (x0 and u0 re-set through the setters).
+StateSpace jsbsim_linearize(const Model& m, const State& point, const InitialConditions& ic,
+                            const IcEnvironment& env, State* after = nullptr);
 // The longitudinal (Vt Alpha Theta Q Alt + property states) and lateral-directional
 // (Beta Phi P Psi R) subsets, with their inputs (throttle, elevator / aileron, rudder).
 StateSpace longitudinal(const StateSpace& ss);

@@ -19,7 +19,8 @@ struct ScriptCase {
   const char* script;
   std::vector<const char*> files;  // what JSBSim wrote, relative to --root and outputs/<script>/
   double t_max;
-  bool prefix_only = false;  // records after t_max may differ in number
+  bool prefix_only = false;          // records after t_max may differ in number
+  bool drop_repeated_times = false;  // JSBSim's linearization records left out
 };
 
 Deck script_deck(const ScriptCase& c) {
@@ -39,6 +40,7 @@ void check_script(const ScriptCase& c) {
   tol.magnitude_fraction = 0.001;  // or 0.1% of its largest magnitude, whichever is larger
   tol.t_max = c.t_max;
   tol.prefix_only = c.prefix_only;
+  tol.drop_repeated_times = c.drop_repeated_times;
   // Physically zero columns (the lateral states of a wings-level c172x: JSBSim's own values
   // are round-off, 1e-8 deg and 1e-9 rad/s) get an absolute floor well below any real motion.
   tol.abs_floor_deg = 1e-6;
@@ -58,12 +60,12 @@ TEST(JsbsimScripts, DISABLED_C172Cruise8KWithResets) {
 TEST(JsbsimScripts, B737Cruise) {
   check_script({"737_cruise", {"reference.csv", "737_cruise_output.csv"}, kAll});
 }
-// Up to its linearization (issue 3): in the frame at t = 0.108 s JSBSim trims, then
-// linearizes, writing one record per evaluation of FGStateSpace (288 at that time) and leaving
-// the attitude it re-set through FGInitialCondition (theta 1.551 deg instead of the trimmed
-// 1.823 deg, which its body rates still encode: see test_trim_jsbsim_parity.cpp).
-TEST(JsbsimScripts, B737SteadyTurnUpToLinearization) {
-  check_script({"737_cruise_steady_turn_linearize", {"reference.csv"}, 0.1, true});
+// Issue 3 asks for this script up to its linearization; with do_linearization run as JSBSim's
+// FGStateSpace (which leaves the attitude it re-set through FGInitialCondition, theta 1.551 deg
+// instead of the trimmed 1.823 deg) the whole run matches, once the 288 records JSBSim writes
+// during the linearization, all at t = 0.108 s, are left out.
+TEST(JsbsimScripts, B737SteadyTurnWithLinearization) {
+  check_script({"737_cruise_steady_turn_linearize", {"reference.csv"}, kAll, false, true});
 }
 TEST(JsbsimScripts, F16Test) { check_script({"f16_test", {"reference.csv"}, 120.0}); }
 TEST(JsbsimScripts, Mk82) { check_script({"mk82_script", {"reference.csv"}, kAll}); }

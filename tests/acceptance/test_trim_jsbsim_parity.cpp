@@ -82,7 +82,8 @@ void check_script_trim(const Case& c) {
          {}};
   const DeckRun run = run_deck(d);
   ASSERT_EQ(run.result.exit_code, 0) << run.command << "\n" << tail(run.result.output);
-  const Trimmed ours = first_trimmed(read_csv(run.root / "reference.csv"), false);
+  // Our do_linearization re-sets the attitude as JSBSim's does: theta from the rates here too.
+  const Trimmed ours = first_trimmed(read_csv(run.root / "reference.csv"), c.turn);
   expect_near_jsbsim("do_simple_trim", ours, jsbsim_trim(c));
   if (!::testing::Test::HasFailure()) fs::remove_all(run.root);
 }

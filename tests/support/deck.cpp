@@ -90,8 +90,27 @@ bool wraps(const std::string& name) {
 
 }  // namespace
 
-void compare_outputs(const std::string& label, const Table& out, const Table& ref,
+namespace {
+
+Table without_repeated_times(const Table& t) {
+  Table r = t;
+  if (t.rows() == 0) return r;
+  const auto& time = t.columns[0];
+  for (auto& c : r.columns) c.clear();
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    const bool repeated =
+        (i > 0 && time[i] == time[i - 1]) || (i + 1 < t.rows() && time[i] == time[i + 1]);
+    if (repeated) continue;
+    for (std::size_t c = 0; c < t.columns.size(); ++c) r.columns[c].push_back(t.columns[c][i]);
+  }
+  return r;
+}
+
+}  // namespace
+
+void compare_outputs(const std::string& label, const Table& out, const Table& ref_in,
                      const Tolerance& tol) {
+  const Table ref = tol.drop_repeated_times ? without_repeated_times(ref_in) : ref_in;
   EXPECT_EQ(out.header_line, ref.header_line) << label << ": header differs from " << ref.source;
   if (!tol.prefix_only) {
     ASSERT_EQ(out.rows(), ref.rows()) << label << ": record count differs from " << ref.source;

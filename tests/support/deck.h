@@ -51,6 +51,9 @@ struct Tolerance {
   // Only the records up to t_max must exist on both sides (a run compared up to an event after
   // which JSBSim writes records of its own, e.g. one per evaluation of its linearization).
   bool prefix_only = false;
+  // Reference records sharing their time with another are not frames (JSBSim writes one per
+  // evaluation of its linearization): dropped before comparing.
+  bool drop_repeated_times = false;
 };
 
 // Header, record count, times and every column within tolerance (EXPECTs, named by `label`).
