@@ -64,11 +64,14 @@ void set_flight(const Model& m, const std::array<double, kFlightCount>& f, State
   const CoreSlots& k = m.s;
   const Vector3d omega(0.0, 0.0, m.planet.rotation_rad_s);
   const Matrix3d Ti2ec = eci_to_ecef(s.x.epa);
-  const Vector3d r_old = Ti2ec * s.x.r_eci;
-  const double sl = sea_level_radius(r_old, m.planet);
-  const Vector3d r_ecef = geocentric_to_ecef(f[kLat], f[kLon], sl + f[kAlt]);
-  const double sl_new = sea_level_radius(r_ecef, m.planet);
-  const Vector3d r = geocentric_to_ecef(f[kLat], f[kLon], sl_new + f[kAlt]);
+  // Alt is position/h-sl-ft, the height above the ellipsoid: the radius along the geocentric
+  // direction that gives it (a few Newton steps, dh/dR ~ 1).
+  double radius = (Ti2ec * s.x.r_eci).norm();
+  Vector3d r = geocentric_to_ecef(f[kLat], f[kLon], radius);
+  for (int it = 0; it < 4; ++it) {
+    radius += f[kAlt] - ecef_to_geodetic(r, m.planet).h_ft;
+    r = geocentric_to_ecef(f[kLat], f[kLon], radius);
+  }
   s.x.r_eci = Ti2ec.transpose() * r;
   const Matrix3d Tec2l = ned_to_ecef(r, m.planet).transpose();
   const Matrix3d Tl2b = quat_to_matrix(euler_to_quat(f[kPhi], f[kTheta], f[kPsi]));

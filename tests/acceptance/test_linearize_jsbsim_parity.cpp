@@ -15,7 +15,14 @@
 // than JSBSim's scheme, whose FGInitialCondition setters re-derive theta and psi for each
 // perturbation (a sideslip step keeps the flight path: Alt-dot/Beta 0 in JSBSim, -vt sin(phi)
 // = -375 ft/s/rad with the attitude held) and which starts from a re-set attitude (theta
-// 1.551 deg, the trim's is 1.823 deg). The second test shows both against JSBSim.
+// 1.551 deg, the trim's is 1.823 deg). The second test shows both against JSBSim; measured
+// (2026-12-16) the central-difference model differs beyond 2% only in A(1,5), A(1,6), A(12,6)
+// (sideslip and bank steps: attitude held vs flight path held), A(6,4), A(6,9) (phi-dot from
+// q and r at theta 1.823 vs 1.551 deg), A(12,1) (JSBSim's re-set point descends at 0.27 deg, so
+// its Alt-dot moves with Vt), A(1,10) (a latitude step at constant radial altitude in JSBSim,
+// constant height above the ellipsoid here) and B(1,1) (JSBSim's engines are at steady state
+// for each throttle; linearize() holds the engine spool, so thrust does not move); its
+// eigenvalues are within 1.1% of JSBSim's except the spiral-like -2.83e-3 (2.4%).
 #include <gtest/gtest.h>
 
 #include <algorithm>
