@@ -81,7 +81,13 @@ std::string do_trim(Simulation& sim, int mode, double nlf) {
   try {
     // Where JSBSim's own trim fails (a model whose FCS ignores the pitch trim, a bracket it
     // cannot find), the NLopt trim of the same mode on the elevator command takes over.
-    if (trim::classic_supports(mode) && classic_trim(sim, mode).empty()) return {};
+    if (trim::classic_supports(mode)) {
+      try {
+        if (classic_trim(sim, mode).empty()) return {};
+      } catch (const std::invalid_argument& e) {  // a model without JSBSim's FCS commands
+        if (sim.console) sim.console(std::string("\n  JSBSim's trim not possible: ") + e.what());
+      }
+    }
     const State base = trim_base(sim);
     const trim::TrimSpec spec = trim::jsbsim_preset(m, base, mode, nlf);
     const trim::TrimResult r = trim::solve(m, base, spec);
