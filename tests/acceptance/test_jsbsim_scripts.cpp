@@ -19,7 +19,6 @@ struct ScriptCase {
   const char* script;
   std::vector<const char*> files;  // what JSBSim wrote, relative to --root and outputs/<script>/
   double t_max;
-  bool prefix_only = false;          // records after t_max may differ in number
   bool drop_repeated_times = false;  // JSBSim's linearization records left out
 };
 
@@ -39,7 +38,6 @@ void check_script(const ScriptCase& c) {
   tol.range_fraction = 0.01;       // 1% of the column's range (issue 3)
   tol.magnitude_fraction = 0.001;  // or 0.1% of its largest magnitude, whichever is larger
   tol.t_max = c.t_max;
-  tol.prefix_only = c.prefix_only;
   tol.drop_repeated_times = c.drop_repeated_times;
   // Physically zero columns (the lateral states of a wings-level c172x: JSBSim's own values
   // are round-off, 1e-8 deg and 1e-9 rad/s) get an absolute floor well below any real motion.
@@ -65,7 +63,7 @@ TEST(JsbsimScripts, B737Cruise) {
 // instead of the trimmed 1.823 deg) the whole run matches, once the 288 records JSBSim writes
 // during the linearization, all at t = 0.108 s, are left out.
 TEST(JsbsimScripts, B737SteadyTurnWithLinearization) {
-  check_script({"737_cruise_steady_turn_linearize", {"reference.csv"}, kAll, false, true});
+  check_script({"737_cruise_steady_turn_linearize", {"reference.csv"}, kAll, true});
 }
 TEST(JsbsimScripts, F16Test) { check_script({"f16_test", {"reference.csv"}, 120.0}); }
 TEST(JsbsimScripts, Mk82) { check_script({"mk82_script", {"reference.csv"}, kAll}); }

@@ -88,10 +88,6 @@ bool wraps(const std::string& name) {
          name.find("deg_sec") == std::string::npos;
 }
 
-}  // namespace
-
-namespace {
-
 Table without_repeated_times(const Table& t) {
   Table r = t;
   if (t.rows() == 0) return r;
@@ -112,20 +108,17 @@ void compare_outputs(const std::string& label, const Table& out, const Table& re
                      const Tolerance& tol) {
   const Table ref = tol.drop_repeated_times ? without_repeated_times(ref_in) : ref_in;
   EXPECT_EQ(out.header_line, ref.header_line) << label << ": header differs from " << ref.source;
-  if (!tol.prefix_only) {
-    ASSERT_EQ(out.rows(), ref.rows()) << label << ": record count differs from " << ref.source;
-  }
+  ASSERT_EQ(out.rows(), ref.rows()) << label << ": record count differs from " << ref.source;
   ASSERT_EQ(out.names.size(), ref.names.size()) << label;
   ASSERT_FALSE(ref.names.empty());
   const auto& t_out = out.columns[0];
   const auto& t_ref = ref.columns[0];
   std::size_t last = 0;
-  for (std::size_t i = 0; i < ref.rows(); ++i)
-    if (t_ref[i] <= tol.t_max) last = i + 1;
-  ASSERT_GE(out.rows(), last) << label << ": fewer records than " << ref.source << " up to t_max";
-  for (std::size_t i = 0; i < (tol.prefix_only ? last : ref.rows()); ++i)
+  for (std::size_t i = 0; i < ref.rows(); ++i) {
     ASSERT_NEAR(t_out[i], t_ref[i], 1e-9 * std::max(1.0, std::abs(t_ref[i])))
         << label << ": Time of record " << i << " differs";
+    if (t_ref[i] <= tol.t_max) last = i + 1;
+  }
   for (std::size_t c = 1; c < ref.names.size(); ++c) {
     const std::string& name = ref.names[c];
     const std::vector<double> e(ref.columns[c].begin(), ref.columns[c].begin() + last);

@@ -48,9 +48,6 @@ struct Tolerance {
   double abs_floor_deg = 0.0;       // further absolute floors for angle [deg] and
   double abs_floor_rad_s = 0.0;     // angular-rate [rad/s] columns
   double t_max = std::numeric_limits<double>::infinity();  // compare records up to this time
-  // Only the records up to t_max must exist on both sides (a run compared up to an event after
-  // which JSBSim writes records of its own, e.g. one per evaluation of its linearization).
-  bool prefix_only = false;
   // Reference records sharing their time with another are not frames (JSBSim writes one per
   // evaluation of its linearization): dropped before comparing.
   bool drop_repeated_times = false;
