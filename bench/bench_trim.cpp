@@ -2,7 +2,10 @@
 // Stevens & Lewis F-16 (level flight, speed x altitude, each point warm-started from the
 // previous one), and the same points cold-started; then the JSBSim c172x in cruise (from
 // ../shared/reference: c172_cruise_8K's engine start, JSBSim's full trim preset, speed x
-// altitude, warm-started as `sortie trim --sweep` does). Run: build/bench/bench_trim [n]
+// altitude, warm-started as `sortie trim --sweep` does); then the JSBSim 737 (two turbines) in
+// cruise from ../shared/reference/jsbsim: NLopt full trims over speed x altitude, warm-started,
+// JSBSim's classic trim (do_simple_trim) at the same points, and linearizations.
+// Run: build/bench/bench_trim [points_per_axis]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,9 +13,11 @@
 #include <vector>
 
 #include "libfdm/parse/element.h"
+#include "libfdm/sim/dynamics.h"
 #include "libfdm/sim/simulation.h"
 #include "linearize/linearize.h"
 #include "trim/simple_trim.h"
+#include "trim/jsbsim_classic.h"
 #include "trim/spec_xml.h"
 #include "trim/trim.h"
 
@@ -73,6 +78,74 @@ static int c172x_sweep(int n) {
   std::printf("median trim time, warm-started: %.3f ms (median %.0f evaluations)\n",
               1e3 * median(trim_t), median(evals));
   std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
+static double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// The 737 of 737_cruise.xml with its engines running, trimmed (full mode) over
+// h 20000..36000 ft x vt 650..800 ft/s.
+static int bench_737(int n) {
+  RunOptions o;
+  o.root = std::filesystem::path(SORTIE_REFERENCE_DIR) / "jsbsim";
+  o.aircraft = "737";
+  o.initfile = "cruise_init";
+  o.outputs = false;
+  Simulation sim = Simulation::load(o);
+  sim.run_ic();
+  const Model& m = sim.model();
+  for (const char* e : {"propulsion/engine[0]/set-running", "propulsion/engine[1]/set-running"})
+    sim.set_property(*m.props.find(e), 1.0);
+  sim.step();
+  std::vector<double> nlopt_t, classic_t, lin_t, jsb_lin_t;
+  std::vector<double> evals;
+  int failed = 0, classic_failed = 0;
+  std::vector<std::pair<std::string, double>> warm;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      InitialConditions ic = sim.initial_conditions();
+      ic.set_h_sl_ft(sim.ic_environment(), 20000.0 + 16000.0 * i / std::max(1, n - 1));
+      ic.set_vt_fps(650.0 + 150.0 * j / std::max(1, n - 1));
+      ic.pqr_rad_s.setZero();
+      State base = sim.state();
+      apply_initial_conditions(m, ic, base);
+      evaluate(m, base, Discrete::kSteady);
+      trim::TrimSpec s = trim::jsbsim_preset(m, base, 1, 1.0);
+      for (auto& v : s.variables)
+        for (const auto& [name, x] : warm)
+          if (name == v.name) v.initial = x;
+      const trim::TrimResult r = trim::solve(m, base, s);
+      nlopt_t.push_back(r.seconds);
+      evals.push_back(r.iterations);
+      if (!r.converged) {
+        ++failed;
+        std::printf("737 point h %.0f ft, vt %.0f ft/s failed: %s\n", ic.h_sl_ft(), ic.vt_fps,
+                    r.reason.c_str());
+        continue;
+      }
+      warm = r.variables;
+      const trim::ClassicResult c = trim::classic_trim(m, sim.state(), ic, 1);
+      classic_t.push_back(c.seconds);
+      classic_failed += !c.converged;
+      const auto t0 = Clock::now();
+      const lin::StateSpace ss = lin::linearize(m, r.state, lin::Selection{});
+      lin_t.push_back(seconds_since(t0));
+      (void)ss;
+      const auto t1 = Clock::now();
+      const lin::StateSpace js =
+          lin::jsbsim_linearize(m, c.state, sim.initial_conditions(), sim.ic_environment());
+      jsb_lin_t.push_back(seconds_since(t1));
+      (void)js;
+    }
+  std::printf(
+      "# build/bench/bench_trim %d   (737 full trims, h 20000..36000 ft x vt 650..800 ft/s)\n", n);
+  std::printf("points %d, NLopt failed %d, classic failed %d\n", n * n, failed, classic_failed);
+  std::printf("median NLopt trim time, warm-started: %.3f ms (median %.0f evaluations)\n",
+              1e3 * median(nlopt_t), median(evals));
+  std::printf("median JSBSim-classic trim time (do_simple_trim): %.3f ms\n",
+              1e3 * median(classic_t));
+  std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
+  std::printf("median JSBSim-scheme linearization time (do_linearization): %.3f ms\n",
+              1e3 * median(jsb_lin_t));
   return failed;
 }
 
@@ -124,5 +197,7 @@ int main(int argc, char** argv) {
   std::printf("median trim time, cold-started: %.3f ms\n", 1e3 * median(cold_t));
   std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
   failed += c172x_sweep(std::min(n, 10));
+  // 737 points past its thrust (the throttle at its bound, reported above) are expected.
+  bench_737(std::max(2, n / 2));
   return failed == 0 ? 0 : 1;
 }

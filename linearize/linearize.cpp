@@ -9,7 +9,38 @@
 
 namespace sortie::lin {
 
+namespace detail {
+
+// Time derivatives of the flight states from an evaluated state.
+std::array<double, 12> flight_rates(const Model& m, const State& s) {
+  const auto& v = s.v;
+  const CoreSlots& k = m.s;
+  const double u = v[k.u_aero], vv = v[k.v_aero], w = v[k.w_aero];
+  const double ud = v[k.udot], vd = v[k.vdot], wd = v[k.wdot];
+  const double vt = std::sqrt(u * u + vv * vv + w * w), uw2 = u * u + w * w;
+  const double vtdot = (u * ud + vv * vd + w * wd) / vt;
+  const double adot = (u * wd - w * ud) / uw2;
+  const double bdot = (vd * vt - vv * vtdot) / (vt * std::sqrt(uw2));
+  const double radius = v[k.radius];
+  return {vtdot,
+          adot,
+          v[k.thetadot],
+          v[k.qdot],
+          bdot,
+          v[k.phidot],
+          v[k.pdot],
+          v[k.psidot],
+          v[k.rdot],
+          v[k.v_north] / radius,
+          v[k.v_east] / (radius * std::cos(v[k.lat_gc_rad])),
+          v[k.hdot]};
+}
+
+}  // namespace detail
+
 namespace {
+
+using detail::flight_rates;
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
@@ -33,11 +64,14 @@ void set_flight(const Model& m, const std::array<double, kFlightCount>& f, State
   const CoreSlots& k = m.s;
   const Vector3d omega(0.0, 0.0, m.planet.rotation_rad_s);
   const Matrix3d Ti2ec = eci_to_ecef(s.x.epa);
-  const Vector3d r_old = Ti2ec * s.x.r_eci;
-  const double sl = sea_level_radius(r_old, m.planet);
-  const Vector3d r_ecef = geocentric_to_ecef(f[kLat], f[kLon], sl + f[kAlt]);
-  const double sl_new = sea_level_radius(r_ecef, m.planet);
-  const Vector3d r = geocentric_to_ecef(f[kLat], f[kLon], sl_new + f[kAlt]);
+  // Alt is position/h-sl-ft, the height above the ellipsoid: the radius along the geocentric
+  // direction that gives it (a few Newton steps, dh/dR ~ 1).
+  double radius = (Ti2ec * s.x.r_eci).norm();
+  Vector3d r = geocentric_to_ecef(f[kLat], f[kLon], radius);
+  for (int it = 0; it < 4; ++it) {
+    radius += f[kAlt] - ecef_to_geodetic(r, m.planet).h_ft;
+    r = geocentric_to_ecef(f[kLat], f[kLon], radius);
+  }
   s.x.r_eci = Ti2ec.transpose() * r;
   const Matrix3d Tec2l = ned_to_ecef(r, m.planet).transpose();
   const Matrix3d Tl2b = quat_to_matrix(euler_to_quat(f[kPhi], f[kTheta], f[kPsi]));
@@ -49,31 +83,6 @@ void set_flight(const Model& m, const std::array<double, kFlightCount>& f, State
   const Vector3d uvw = f[kVt] * Vector3d(ca * cb, sb, sa * cb) + Tl2b * wind;
   s.x.v_eci = Ti2b.transpose() * uvw + omega.cross(s.x.r_eci);
   s.x.w_bi = Vector3d(f[kP], f[kQ], f[kR]) + Ti2b * omega;
-}
-
-// Time derivatives of the flight states from an evaluated state.
-std::array<double, kFlightCount> flight_rates(const Model& m, const State& s) {
-  const auto& v = s.v;
-  const CoreSlots& k = m.s;
-  const double u = v[k.u_aero], vv = v[k.v_aero], w = v[k.w_aero];
-  const double ud = v[k.udot], vd = v[k.vdot], wd = v[k.wdot];
-  const double vt = std::sqrt(u * u + vv * vv + w * w), uw2 = u * u + w * w;
-  const double vtdot = (u * ud + vv * vd + w * wd) / vt;
-  const double adot = (u * wd - w * ud) / uw2;
-  const double bdot = (vd * vt - vv * vtdot) / (vt * std::sqrt(uw2));
-  const double radius = v[k.radius];
-  return {vtdot,
-          adot,
-          v[k.thetadot],
-          v[k.qdot],
-          bdot,
-          v[k.phidot],
-          v[k.pdot],
-          v[k.psidot],
-          v[k.rdot],
-          v[k.v_north] / radius,
-          v[k.v_east] / (radius * std::cos(v[k.lat_gc_rad])),
-          v[k.hdot]};
 }
 
 struct Layout {

@@ -1,7 +1,10 @@
 #pragma once
-// JSBSim's simulation/do_simple_trim (and an initialization file's <trim>) on a Simulation:
-// the preset of the JSBSim mode, solved from the current state, which the trimmed state then
-// replaces. Used as Simulation::on_trim by `sortie run` and by every campaign run.
+// JSBSim's simulation/do_simple_trim (and an initialization file's <trim>) on a Simulation, as
+// FGTrim does it: from a copy of the initial conditions (body rates zeroed; engines, FCS and
+// time as they are), with JSBSim's own one-axis-at-a-time method where it is reproduced
+// (trim/jsbsim_classic.h) and the NLopt trim of the same mode where that fails. The trimmed
+// state then replaces the simulation's. Used as Simulation::on_trim by `sortie run` and by
+// every campaign run.
 #include <string>
 
 #include "libfdm/sim/simulation.h"

@@ -48,6 +48,8 @@ IcEnvironment make_ic_environment(const Planet& planet) {
   return env;
 }
 
+}  // namespace
+
 // JSBSim's FGPropagate::SetInitialState and FGWinds::SetWindNED from the initial conditions.
 void apply_initial_conditions(const Model& m, const InitialConditions& ic, State& s) {
   const Eigen::Vector3d omega(0.0, 0.0, m.planet.rotation_rad_s);
@@ -70,6 +72,8 @@ void apply_initial_conditions(const Model& m, const InitialConditions& ic, State
   s.start = {start.lon_rad, start.lat_rad, r_start, start.cos_lat,
              ned_to_ecef(r_start, m.planet).transpose()};
 }
+
+namespace {
 
 Element read_root(const fs::path& file, const char* expected) {
   Element e = parse_xml_file(file);

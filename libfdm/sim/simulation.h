@@ -38,6 +38,10 @@ struct RunOptions {
 enum class RunStatus { kFinished, kTerminated, kNonFinite, kUnsupported };
 const char* to_string(RunStatus s);
 
+// JSBSim's FGPropagate::SetInitialState and FGWinds::SetWindNED: position, attitude, velocity,
+// rates and wind of `s` from the initial conditions (the rest of `s` is left alone).
+void apply_initial_conditions(const Model& m, const InitialConditions& ic, State& s);
+
 class Simulation {
  public:
   static Simulation load(const RunOptions& options);  // throws LoadError

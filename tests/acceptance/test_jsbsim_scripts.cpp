@@ -20,6 +20,7 @@ struct ScriptCase {
   const char* script;
   std::vector<const char*> files;  // what JSBSim wrote, relative to --root and outputs/<script>/
   double t_max;
+  bool drop_repeated_times = false;  // JSBSim's linearization records left out
 };
 
 Deck script_deck(const ScriptCase& c) {
@@ -38,6 +39,7 @@ void check_script(const ScriptCase& c) {
   tol.range_fraction = 0.01;       // 1% of the column's range (issue 3)
   tol.magnitude_fraction = 0.001;  // or 0.1% of its largest magnitude, whichever is larger
   tol.t_max = c.t_max;
+  tol.drop_repeated_times = c.drop_repeated_times;
   // Physically zero columns (the lateral states of a wings-level c172x: JSBSim's own values
   // are round-off, 1e-8 deg and 1e-9 rad/s) get an absolute floor well below any real motion.
   tol.abs_floor_deg = 1e-6;
@@ -56,16 +58,15 @@ TEST(JsbsimScripts, DISABLED_C1723) { check_script({"c1723", {"reference.csv"}, 
 TEST(JsbsimScripts, DISABLED_C172Cruise8KWithResets) {
   check_script({"c172_cruise_8K", {"reference.csv", "reference_0.csv", "reference_1.csv"}, kAll});
 }
-// Known failing: since the trim starts from the initial conditions only the lateral noise is
-// left: v-fps 0.0043 vs 0.00048 allowed at t = 9.2 s, beta-deg 3.2e-4 vs 3.7e-5 (JSBSim's own
-// values are 1e-3-level drift of a wings-level trim).
-TEST(JsbsimScripts, DISABLED_B737Cruise) {
+TEST(JsbsimScripts, B737Cruise) {
   check_script({"737_cruise", {"reference.csv", "737_cruise_output.csv"}, kAll});
 }
-// Known failing, see the issue-3 note: the 737 trim leaves the engines at 0.62 throttle, JSBSim
-// 0.93.
-TEST(JsbsimScripts, DISABLED_B737SteadyTurnUpToLinearization) {
-  check_script({"737_cruise_steady_turn_linearize", {"reference.csv"}, kAll});
+// Issue 3 asks for this script up to its linearization; with do_linearization run as JSBSim's
+// FGStateSpace (which leaves the attitude it re-set through FGInitialCondition, theta 1.551 deg
+// instead of the trimmed 1.823 deg) the whole run matches, once the 288 records JSBSim writes
+// during the linearization, all at t = 0.108 s, are left out.
+TEST(JsbsimScripts, B737SteadyTurnWithLinearization) {
+  check_script({"737_cruise_steady_turn_linearize", {"reference.csv"}, kAll, true});
 }
 // f16_test flies into the ground inverted at 1,300 ft/s: the 127.9 s record is the first with
 // gear (structure) force, in JSBSim's output and ours. Compared up to the record before it

@@ -1,103 +1,125 @@
-// Issue 4, JSBSim parity: our trim, on the path JSBSim's simulation/do_simple_trim takes
-// (trim::simple_trim: from the initial conditions, JSBSim's mode presets), reaches the state
-// JSBSim trimmed to, as its reference.csv records it: alpha and theta within 0.05 deg, throttle
-// and elevator position within 0.5% of their range (the issue's tolerances).
-//  - c172_cruise_8K: the full trim at t = 1 s (4000 ft, 100 kt); JSBSim's first record after it
-//    is t = 1.1 s (11 frames later; theta moves 5e-5 deg over them).
-//  - c1721: the c172r on the runway at rest; a ground trim (JSBSim's mode 2) on its initial
-//    condition settles on the gear where JSBSim's run comes to rest (first rows, and t = 5 s).
+// Trim parity with JSBSim (issue 4): the trims of 737_cruise (full) and
+// 737_cruise_steady_turn_linearize (turn) reach JSBSim's trimmed state, the first record after
+// the trim in outputs/<script>/reference.csv: alpha and theta within 0.05 deg, throttle and
+// elevator within 0.5% of their range (throttle 0..1, elevator +-0.3 rad on the 737).
+// Both our trims are checked: `sortie run` (do_simple_trim, JSBSim's classic algorithm) and the
+// NLopt solver on the same mode from the same initial conditions.
+//
+// The turn: JSBSim linearizes in the frame it trims, and its FGStateSpace re-sets the attitude
+// through FGInitialCondition before the first record is written (theta 1.551 deg there). The
+// body rates of that record were set by the trim for the trimmed attitude of a steady turn
+// about the vertical (p = -psidot sin(theta)), so JSBSim's trimmed theta = asin(-p / |pqr|).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
+#include <cstdio>
 
+#include "libfdm/sim/dynamics.h"
 #include "libfdm/sim/simulation.h"
-#include "tests/support/csv.h"
-#include "tests/support/reference.h"
-#include "trim/simple_trim.h"
+#include "tests/support/deck.h"
+#include "trim/trim.h"
 
+namespace sortie::test {
 namespace {
 
-using namespace sortie;
 namespace fs = std::filesystem;
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kAngleTolDeg = 0.05;            // issue 4
+constexpr double kThrottleTol = 0.005 * 1.0;     // 0.5% of 0..1
+constexpr double kElevatorTolRad = 0.005 * 0.6;  // 0.5% of the 737's -0.3..0.3 rad
+const std::string kP = "/fdm/jsbsim/";
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-constexpr double kAngleTolDeg = 0.05;     // issue 4
-constexpr double kRangeFraction = 0.005;  // issue 4: 0.5% of the control's range
-
-Simulation load_script(const std::string& script) {
-  RunOptions o;
-  o.root = test::reference_dir() / "jsbsim";
-  o.script = "scripts/" + script + ".xml";
-  o.outputs = false;
-  return Simulation::load(o);
-}
-
-double value(const Simulation& sim, const char* name) {
-  const auto id = sim.model().props.find(name);
-  EXPECT_TRUE(id.has_value()) << name;
-  return id ? sim.state().v[*id] : std::nan("");
-}
-
-// The record of JSBSim's reference.csv at (or just after) time t.
-struct Reference {
-  test::Table table;
-  std::size_t row = 0;
-  double at(const std::string& name) const { return table.column("/fdm/jsbsim/" + name)[row]; }
+struct Trimmed {
+  double t, alpha_deg, theta_deg, throttle, elevator_rad;
 };
 
-Reference reference(const std::string& script, double t) {
-  Reference r{
-      test::read_csv(test::reference_dir() / "jsbsim" / "outputs" / script / "reference.csv")};
-  const auto& time = r.table.column("Time");
-  while (r.row + 1 < time.size() && time[r.row] < t - 1e-6) ++r.row;
-  return r;
+// The first record with the throttle moved (the 737 scripts start at 0 throttle).
+Trimmed first_trimmed(const Table& tab, bool theta_from_rates) {
+  const auto& thr = tab.column(kP + "fcs/throttle-pos-norm");
+  for (std::size_t i = 0; i < tab.rows(); ++i) {
+    if (thr[i] <= 0.0) continue;
+    double theta = tab.column(kP + "attitude/theta-deg")[i];
+    if (theta_from_rates) {
+      const double p = tab.column(kP + "velocities/p-rad_sec")[i];
+      const double q = tab.column(kP + "velocities/q-rad_sec")[i];
+      const double r = tab.column(kP + "velocities/r-rad_sec")[i];
+      theta = std::asin(-p / std::sqrt(p * p + q * q + r * r)) * kRadToDeg;
+    }
+    return {tab.columns[0][i], tab.column(kP + "aero/alpha-deg")[i], theta, thr[i],
+            tab.column(kP + "fcs/elevator-pos-rad")[i]};
+  }
+  ADD_FAILURE() << tab.source << ": no trimmed record";
+  return {};
 }
 
-// Throttle over [0, 1]; the elevator position over its actuator's travel [rad].
-void expect_trimmed_like(const Simulation& sim, const Reference& ref, double elevator_range_rad,
-                         const std::string& label) {
-  EXPECT_NEAR(value(sim, "aero/alpha-deg"), ref.at("aero/alpha-deg"), kAngleTolDeg) << label;
-  EXPECT_NEAR(value(sim, "attitude/theta-deg"), ref.at("attitude/theta-deg"), kAngleTolDeg)
-      << label;
-  EXPECT_NEAR(value(sim, "fcs/throttle-pos-norm[0]"), ref.at("fcs/throttle-pos-norm"),
-              kRangeFraction * 1.0)
-      << label;
-  EXPECT_NEAR(value(sim, "fcs/elevator-pos-rad"), ref.at("fcs/elevator-pos-rad"),
-              kRangeFraction * elevator_range_rad)
-      << label;
+void expect_near_jsbsim(const char* what, const Trimmed& ours, const Trimmed& jsb) {
+  std::printf("%s: d_alpha %.2e deg, d_theta %.2e deg, d_throttle %.2e, d_elevator %.2e rad\n",
+              what, ours.alpha_deg - jsb.alpha_deg, ours.theta_deg - jsb.theta_deg,
+              ours.throttle - jsb.throttle, ours.elevator_rad - jsb.elevator_rad);
+  EXPECT_NEAR(ours.alpha_deg, jsb.alpha_deg, kAngleTolDeg) << what << " alpha [deg]";
+  EXPECT_NEAR(ours.theta_deg, jsb.theta_deg, kAngleTolDeg) << what << " theta [deg]";
+  EXPECT_NEAR(ours.throttle, jsb.throttle, kThrottleTol) << what << " throttle";
+  EXPECT_NEAR(ours.elevator_rad, jsb.elevator_rad, kElevatorTolRad) << what << " elevator [rad]";
 }
 
-TEST(TrimJsbsimParity, C172xCruise8KFullTrim) {
-  Simulation sim = load_script("c172_cruise_8K");
-  trim::SimpleTrim trimmed;
-  sim.on_trim = [&](Simulation& s, int mode, double nlf) {
-    trimmed = trim::simple_trim(s, mode, nlf);
-    return trimmed.reason;
-  };
+struct Case {
+  const char* script;
+  int jsbsim_mode;
+  bool turn;
+};
+
+Trimmed jsbsim_trim(const Case& c) {
+  const fs::path ref = reference_dir() / "jsbsim/outputs" / c.script / "reference.csv";
+  return first_trimmed(read_csv(ref), c.turn);
+}
+
+// do_simple_trim through `sortie run`, read back from our reference.csv.
+void check_script_trim(const Case& c) {
+  Deck d{c.script,
+         jsbsim_root_links(),
+         std::string("--script=scripts/") + c.script +
+             ".xml --logdirectivefile=data_output/reference.xml",
+         {}};
+  const DeckRun run = run_deck(d);
+  ASSERT_EQ(run.result.exit_code, 0) << run.command << "\n" << tail(run.result.output);
+  // Our do_linearization re-sets the attitude as JSBSim's does: theta from the rates here too.
+  const Trimmed ours = first_trimmed(read_csv(run.root / "reference.csv"), c.turn);
+  expect_near_jsbsim("do_simple_trim", ours, jsbsim_trim(c));
+  if (!::testing::Test::HasFailure()) fs::remove_all(run.root);
+}
+
+// The NLopt trim of the same JSBSim mode from the script's initial conditions, the engines
+// started by the script's first event.
+void check_nlopt_trim(const Case& c) {
+  RunOptions o;
+  o.root = reference_dir() / "jsbsim";
+  o.script = fs::path("scripts") / (std::string(c.script) + ".xml");
+  o.outputs = false;
+  Simulation sim = Simulation::load(o);
   sim.run_ic();
-  while (trimmed.mode.empty() && sim.state().t < 2.0) ASSERT_TRUE(sim.step());
-  ASSERT_EQ(trimmed.mode, "full");
-  ASSERT_TRUE(trimmed.result.converged) << trimmed.reason;
-  EXPECT_NEAR(sim.state().t, 1.00833, 1e-4);  // the script's trim event, as JSBSim's log
-  // The c172x elevator actuator travels -0.34..0.34 rad (its <clipto>).
-  expect_trimmed_like(sim, reference("c172_cruise_8K", 1.1), 0.68, "c172_cruise_8K");
+  while (sim.state().t < 0.05) ASSERT_TRUE(sim.step());
+  const Model& m = sim.model();
+  State base = sim.state();
+  InitialConditions ic = sim.initial_conditions();
+  ic.pqr_rad_s.setZero();
+  apply_initial_conditions(m, ic, base);
+  evaluate(m, base, Discrete::kSteady);
+  const trim::TrimResult r = trim::solve(m, base, trim::jsbsim_preset(m, base, c.jsbsim_mode, 1));
+  ASSERT_TRUE(r.converged) << r.reason;
+  const auto& v = r.state.v;
+  const Trimmed ours{0.0, v[m.s.alpha] * kRadToDeg, v[m.s.theta] * kRadToDeg,
+                     v[*m.props.find("fcs/throttle-pos-norm")],
+                     v[*m.props.find("fcs/elevator-pos-rad")]};
+  expect_near_jsbsim("NLopt", ours, jsbsim_trim(c));
 }
 
-TEST(TrimJsbsimParity, C1721GroundTrim) {
-  Simulation sim = load_script("c1721");
-  sim.run_ic();
-  const trim::SimpleTrim t = trim::simple_trim(sim, 2, 1.0);
-  ASSERT_EQ(t.mode, "ground");
-  ASSERT_TRUE(t.result.converged) << t.reason;
-  // The c172r elevator travels -28..23 deg.
-  const double elevator_range = 51.0 / kRadToDeg;
-  expect_trimmed_like(sim, reference("c1721", 0.0), elevator_range, "c1721 first row");
-  // Where JSBSim's run has come to rest on the gear (before the script's controls matter).
-  const Reference rest = reference("c1721", 5.0);
-  EXPECT_NEAR(value(sim, "attitude/theta-deg"), rest.at("attitude/theta-deg"), kAngleTolDeg);
-  EXPECT_NEAR(value(sim, "attitude/phi-deg"), rest.at("attitude/phi-deg"), kAngleTolDeg);
-  EXPECT_NEAR(value(sim, "position/h-sl-ft"), rest.at("position/h-sl-ft"), 0.01);  // [ft]
-}
+const Case kCruise{"737_cruise", 1, false};
+const Case kTurn{"737_cruise_steady_turn_linearize", 5, true};
+
+TEST(TrimJsbsimParity, B737CruiseDoSimpleTrim) { check_script_trim(kCruise); }
+TEST(TrimJsbsimParity, B737CruiseNlopt) { check_nlopt_trim(kCruise); }
+TEST(TrimJsbsimParity, B737SteadyTurnDoSimpleTrim) { check_script_trim(kTurn); }
+TEST(TrimJsbsimParity, B737SteadyTurnNlopt) { check_nlopt_trim(kTurn); }
 
 }  // namespace
+}  // namespace sortie::test

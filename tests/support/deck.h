@@ -48,6 +48,9 @@ struct Tolerance {
   double abs_floor_deg = 0.0;       // further absolute floors for angle [deg] and
   double abs_floor_rad_s = 0.0;     // angular-rate [rad/s] columns
   double t_max = std::numeric_limits<double>::infinity();  // compare records up to this time
+  // Reference records sharing their time with another are not frames (JSBSim writes one per
+  // evaluation of its linearization): dropped before comparing.
+  bool drop_repeated_times = false;
 };
 
 // Header, record count, times and every column within tolerance (EXPECTs, named by `label`).
