@@ -59,6 +59,8 @@ static int c172x_sweep(int n) {
       evals.push_back(r.iterations);
       if (!r.converged) {
         ++failed;
+        std::printf("failed: h %.0f ft, vt %.1f ft/s: %s\n", *s.h_sl_ft, *s.vt_fps,
+                    r.reason.c_str());
         continue;
       }
       warm = r.variables;

@@ -40,6 +40,14 @@ void piston_init_running(const EngineModel& e, EngineState& s, EngineInputs& in)
 void piston_reset(const EngineModel& e, EngineState& s, const EngineInputs& in);
 void piston_publish(const EngineModel& e, const EngineState& s, double* v);
 void piston_pull(const EngineModel& e, EngineState& s, const double* v);
+// Steady state at propeller RPM `prop_rpm`: the manifold settled, the propeller's power left
+// over [ft*lbf/s] (zero at the steady RPM). Changes `s` as a step would, apart from the RPM and
+// the temperatures; the caller passes a scratch copy.
+double piston_steady_excess(const EngineModel& e, EngineState& s, const EngineInputs& in,
+                            double prop_rpm);
+// The steady RPM solved directly (propulsion_steady.cpp): `s` left settled at it. False (and `s`
+// untouched) for other engines, a still or variable-pitch propeller, or no root found.
+bool piston_steady_rpm(const EngineModel& e, EngineState& s, const EngineInputs& in);
 
 void turbine_calculate(const EngineModel& e, EngineState& s, const EngineInputs& in, double* v);
 double turbine_fuel_need(const EngineModel& e, EngineState& s, const EngineInputs& in);
@@ -61,6 +69,12 @@ double propeller_calculate(const ThrusterModel& t, ThrusterState& s, const Engin
                            double engine_power);
 double thruster_calculate(const ThrusterModel& t, ThrusterState& s, const EngineInputs& in,
                           double value);
+// The propeller's power left over [ft*lbf/s] at its current RPM for the engine power given (what
+// FGPropeller::Calculate turns into an RPM change), without moving anything but J and tip Mach.
+double propeller_excess_power(const ThrusterModel& t, ThrusterState& s, const EngineInputs& in,
+                              double engine_power);
+// True when the blade pitch cannot move by itself (fixed pitch, or no constant-speed governor).
+bool propeller_pitch_fixed(const ThrusterModel& t, const ThrusterState& s);
 void thruster_body_forces(const ThrusterModel& t, ThrusterState& s, const EngineInputs& in);
 void thruster_reset(const ThrusterModel& t, ThrusterState& s);
 void thruster_publish(const ThrusterModel& t, const ThrusterState& s, double* v);

@@ -202,6 +202,34 @@ void piston_calculate(const EngineModel& e, EngineState& s, const EngineInputs& 
   thruster_calculate(e.thruster, s.thruster, in, power);
 }
 
+double piston_steady_excess(const EngineModel& e, EngineState& s, const EngineInputs& in,
+                            double prop_rpm) {
+  const PistonModel& p = e.piston;
+  const double p_amb = in.pressure * kPsfToPa;
+  const double p_ram = (in.total_pressure * kPsfToPa - p_amb) * s.ram_air_factor + p_amb;
+  const double t_amb = rankine_to_kelvin(in.temperature);
+  thruster_set_rpm(s.thruster, prop_rpm);
+  s.rpm = thruster_engine_rpm(e.thruster, s.thruster);
+  const double piston_speed = (s.rpm * p.stroke_in) / 360;
+  do_engine_startup(p, s);
+  if (p.boosted) do_boost_control(p, s, p_amb);
+  EngineInputs settled = in;  // a step at least the manifold lag: the manifold at its target
+  settled.dt = std::max(in.dt, p.mp_lag);
+  // Twice: the boost loss uses the air flow of the step before.
+  for (int i = 0; i < 2; ++i) {
+    do_map(p, s, settled, p_amb, p_ram, piston_speed);
+    do_air_flow(p, s, p_amb, t_amb);
+  }
+  do_fuel_flow(e, s, in, p_amb);
+  do_engine_power(p, s, piston_speed);
+  if (s.ihp < 0.1250) s.running = false;
+  s.thruster.advance = in.advance;
+  s.thruster.feathered = in.feather;
+  double power = s.hp * kHpToFtLbSec;
+  if (s.rpm <= 0.1) power = std::max(power, 0.0);
+  return propeller_excess_power(e.thruster, s.thruster, in, power);
+}
+
 double piston_fuel_need(const EngineModel& /*e*/, EngineState& s, const EngineInputs& in) {
   s.fuel_expended = s.fuel_flow_rate * in.dt;
   if (!s.starved) s.fuel_used += s.fuel_expended;

@@ -222,21 +222,29 @@ void run_propulsion(const Model& m, const Frames& /*f*/, State& s, Discrete mode
 }
 
 // FGPropulsion::GetSteadyState: each engine marches with a 0.5 s step, burning no fuel, until
-// its thrust changes by less than 1e-4 lbf for 120 steps (at most 6000 steps).
+// its thrust changes by less than 1e-4 lbf for 120 steps (at most 6000 steps). A piston engine
+// on a fixed-pitch propeller has its fixed point solved instead (piston_steady_rpm), then takes
+// one step there; if that step still moves the RPM, it marches on from there as JSBSim does.
 void propulsion_steady_state(const Model& m, State& s, Eigen::Vector3d& F, Eigen::Vector3d& M) {
   PropulsionState& ps = s.propulsion;
   F.setZero();
   M.setZero();
-  double current = 0.0, last = -1.0;
+  double current = 0.0, last = -1.0;  // carried from engine to engine, as JSBSim's
   for (std::size_t i = 0; i < m.propulsion.engines.size(); ++i) {
+    const EngineModel& e = m.propulsion.engines[i];
     EngineInputs in = ps.inputs[i];
     in.dt = 0.5;
     in.trim = true;
     in.suspended = false;
     EngineState& es = ps.engines[i];
-    int steady_count = 0;
-    for (int j = 0; j < 6000 && steady_count <= 120; ++j) {
-      engine_calculate(m.propulsion.engines[i], es, in, s);
+    bool steady = false;
+    if (piston_steady_rpm(e, es, in)) {
+      const double rpm = es.thruster.rpm;
+      engine_calculate(e, es, in, s);
+      steady = std::abs(es.thruster.rpm - rpm) <= 1e-9 * rpm;
+    }
+    for (int j = 0, steady_count = 0; !steady && j < 6000 && steady_count <= 120; ++j) {
+      engine_calculate(e, es, in, s);
       last = current;
       current = es.thruster.thrust;
       steady_count = std::abs(last - current) < 0.0001 ? steady_count + 1 : 0;

@@ -78,17 +78,25 @@ void thruster_reset(const ThrusterModel& t, ThrusterState& s) {
   s.constant_speed = t.constant_speed;
 }
 
+// The flow through the disk (thruster axes) and, from it and the RPM, tip Mach and advance ratio.
+Eigen::Vector3d disk_flow(const ThrusterModel& t, ThrusterState& s, const EngineInputs& in,
+                          const Eigen::Matrix3d& T) {
+  const Eigen::Vector3d r = structural_to_body(t.xyz_in, in.cg_in);
+  const Eigen::Vector3d local = T.transpose() * (in.aero_uvw + in.aero_pqr.cross(r));
+  const double vel = local[0], rps = s.rpm / 60.0, D = t.diameter, vtip = rps * D * kPi;
+  s.tip_mach = std::sqrt(vtip * vtip + vel * vel) / in.soundspeed;
+  s.J = rps > 0.01 ? vel / (D * rps) : vel / D;
+  return local;
+}
+
 // FGPropeller::Calculate: thrust from the tables at the current advance ratio, then the RPM
 // change from the torque left over.
 double propeller_calculate(const ThrusterModel& t, ThrusterState& s, const EngineInputs& in,
                            double engine_power) {
   const Eigen::Matrix3d T = thruster_transform(t, s);
-  const Eigen::Vector3d r = structural_to_body(t.xyz_in, in.cg_in);
-  const Eigen::Vector3d local = T.transpose() * (in.aero_uvw + in.aero_pqr.cross(r));
+  const Eigen::Vector3d local = disk_flow(t, s, in, T);
   const double vel = local[0], rho = in.density, rps = s.rpm / 60.0;
-  const double D = t.diameter, area = 0.25 * D * D * kPi, vtip = rps * D * kPi;
-  s.tip_mach = std::sqrt(vtip * vtip + vel * vel) / in.soundspeed;
-  s.J = rps > 0.01 ? vel / (D * rps) : vel / D;
+  const double D = t.diameter, area = 0.25 * D * D * kPi;
   const double power_available = engine_power - power_required(t, s, in);
   s.ct = t.max_pitch == t.min_pitch ? t.c_thrust.lookup(s.J) : t.c_thrust.lookup(s.J, s.pitch);
   s.ct *= t.ct_factor;
@@ -117,6 +125,17 @@ double propeller_calculate(const ThrusterModel& t, ThrusterState& s, const Engin
   if (s.rpm < 0.0) s.rpm = 0.0;
   s.Mn = in.pqri.cross(T * H) + T * Eigen::Vector3d(s.torque, 0.0, 0.0);
   return s.thrust;
+}
+
+double propeller_excess_power(const ThrusterModel& t, ThrusterState& s, const EngineInputs& in,
+                              double engine_power) {
+  disk_flow(t, s, in, thruster_transform(t, s));
+  return engine_power - power_required(t, s, in);
+}
+
+bool propeller_pitch_fixed(const ThrusterModel& t, const ThrusterState& s) {
+  return t.type == ThrusterType::kPropeller &&
+         (t.max_pitch == t.min_pitch || s.constant_speed == 0);
 }
 
 double thruster_calculate(const ThrusterModel& t, ThrusterState& s, const EngineInputs& in,
