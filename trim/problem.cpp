@@ -114,6 +114,11 @@ void Problem::set(const double* xs) {
 
 bool Problem::residuals(const double* xs, double* r) {
   set(xs);
+  // alpha-dot and beta-dot come from the body accelerations the evaluation before left behind;
+  // in a steady state they are zero. Without this the residuals depend on the point evaluated
+  // before (qdot moved by 1.5 rad/s^2 between two evaluations of one c172x point), which breaks
+  // the finite-difference Jacobians.
+  work_.v[m_.s.udot] = work_.v[m_.s.vdot] = work_.v[m_.s.wdot] = 0.0;
   evaluate(m_, work_, Discrete::kSteady);  // engines, filters, actuators settled
   ++evaluations_;
   bool finite = true;
