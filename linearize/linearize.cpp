@@ -1,11 +1,13 @@
 #include "linearize/linearize.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "libfdm/model/geodesy.h"
 #include "libfdm/sim/dynamics.h"
 #include "libfdm/sim/frames.h"
+#include "libfdm/sim/propulsion_run.h"
 
 namespace sortie::lin {
 
@@ -76,8 +78,11 @@ std::array<double, kFlightCount> flight_rates(const Model& m, const State& s) {
           v[k.hdot]};
 }
 
+constexpr int kPropertyState = -1, kRpmState = -2;
+
 struct Layout {
-  std::vector<int> flight;         // flight index per state (-1: a property state)
+  std::vector<int> flight;         // per state: flight index, kPropertyState or kRpmState
+  std::vector<std::size_t> index;  // per state: into prop/rate, or the engine number
   std::vector<PropId> prop, rate;  // property states
   std::vector<PropId> inputs, outputs;
 };
@@ -94,19 +99,26 @@ void eval_point(const Model& m, const State& base, const Layout& L, const Eigen:
                 const Eigen::VectorXd& uu, Eigen::VectorXd& xd, Eigen::VectorXd& y) {
   State s = base;
   auto f = flight_of(m, base);
-  for (std::size_t i = 0; i < L.flight.size(); ++i)
-    if (L.flight[i] >= 0) f[L.flight[i]] = x[static_cast<long>(i)];
-  for (std::size_t i = 0; i < L.prop.size(); ++i)
-    s.v[L.prop[i]] = x[static_cast<long>(L.flight.size() - L.prop.size() + i)];
+  for (std::size_t i = 0; i < L.flight.size(); ++i) {
+    const double xi = x[static_cast<long>(i)];
+    if (L.flight[i] >= 0)
+      f[L.flight[i]] = xi;
+    else if (L.flight[i] == kPropertyState)
+      s.v[L.prop[L.index[i]]] = xi;
+    else
+      s.propulsion.engines[L.index[i]].thruster.rpm = xi;
+  }
   for (std::size_t i = 0; i < L.inputs.size(); ++i) s.v[L.inputs[i]] = uu[static_cast<long>(i)];
   set_flight(m, f, s);
   evaluate(m, s, Discrete::kHold);
   evaluate(m, s, Discrete::kHold);  // alpha-dot and beta-dot read the previous pass
   const auto r = flight_rates(m, s);
-  const std::size_t nf = L.flight.size() - L.prop.size();
   xd.resize(static_cast<long>(L.flight.size()));
-  for (std::size_t i = 0; i < nf; ++i) xd[static_cast<long>(i)] = r[L.flight[i]];
-  for (std::size_t i = 0; i < L.rate.size(); ++i) xd[static_cast<long>(nf + i)] = s.v[L.rate[i]];
+  for (std::size_t i = 0; i < L.flight.size(); ++i)
+    xd[static_cast<long>(i)] = L.flight[i] >= 0 ? r[L.flight[i]]
+                               : L.flight[i] == kPropertyState
+                                   ? s.v[L.rate[L.index[i]]]
+                                   : propeller_rpm_rate(m, s, L.index[i]);
   if (L.outputs.empty()) {
     y = x;
   } else {
@@ -115,25 +127,56 @@ void eval_point(const Model& m, const State& base, const Layout& L, const Eigen:
   }
 }
 
+// "Rpm0".."Rpm3": the engine number; -1 otherwise.
+int rpm_engine(const std::string& n) {
+  if (n.size() == 4 && n.compare(0, 3, "Rpm") == 0 && n[3] >= '0' && n[3] <= '3') return n[3] - '0';
+  return -1;
+}
+
+// JSBSim's FGLinearization: when engine 0 drives a propeller, the RPM of engines 0..3 follow Q
+// (or end the list) unless the selection names them already.
+void add_rpm_states(const Model& m, std::vector<std::string>& states) {
+  const auto& engines = m.propulsion.engines;
+  if (engines.empty() || engines[0].thruster.type != ThrusterType::kPropeller) return;
+  for (const auto& n : states)
+    if (rpm_engine(n) >= 0) return;
+  auto at = std::find(states.begin(), states.end(), "Q");
+  at = at == states.end() ? states.end() : at + 1;
+  std::vector<std::string> rpm;
+  for (std::size_t i = 0; i < std::min<std::size_t>(engines.size(), 4); ++i)
+    rpm.push_back("Rpm" + std::to_string(i));
+  states.insert(at, rpm.begin(), rpm.end());
+}
+
 }  // namespace
 
 StateSpace linearize(const Model& m, const State& point, const Selection& sel) {
   StateSpace ss;
   ss.name = m.name;
   Layout L;
-  for (const auto& n : sel.states) {
+  std::vector<std::string> states = sel.states;
+  if (sel.propeller_rpm) add_rpm_states(m, states);
+  for (const auto& n : states) {
     int idx = -1;
     for (int i = 0; i < kFlightCount; ++i)
       if (n == kFlightNames[i]) idx = i;
-    if (idx < 0)
-      throw std::invalid_argument("linearize: unknown state \"" + n +
-                                  "\" (Vt Alpha Theta Q Beta Phi P Psi R Latitude Longitude Alt)");
-    L.flight.push_back(idx);
+    const int engine = rpm_engine(n);
+    if (engine >= 0 && (static_cast<std::size_t>(engine) >= m.propulsion.engines.size() ||
+                        m.propulsion.engines[engine].thruster.type != ThrusterType::kPropeller))
+      throw std::invalid_argument("linearize: state \"" + n + "\" needs engine " +
+                                  std::to_string(engine) + " with a propeller");
+    if (idx < 0 && engine < 0)
+      throw std::invalid_argument(
+          "linearize: unknown state \"" + n +
+          "\" (Vt Alpha Theta Q Beta Phi P Psi R Latitude Longitude Alt Rpm0..Rpm3)");
+    L.flight.push_back(engine >= 0 ? kRpmState : idx);
+    L.index.push_back(engine >= 0 ? static_cast<std::size_t>(engine) : 0);
     ss.states.push_back(n);
-    ss.state_units.push_back(kFlightUnits[idx]);
+    ss.state_units.push_back(engine >= 0 ? "rpm" : kFlightUnits[idx]);
   }
   for (const auto& [value, rate] : sel.property_states) {
-    L.flight.push_back(-1);
+    L.flight.push_back(kPropertyState);
+    L.index.push_back(L.prop.size());
     L.prop.push_back(require(m, value));
     L.rate.push_back(require(m, rate));
     ss.states.push_back(value);
@@ -160,7 +203,9 @@ StateSpace linearize(const Model& m, const State& point, const Selection& sel) {
   for (long i = 0; i < nx; ++i) {
     const std::size_t iu = static_cast<std::size_t>(i);
     ss.x0[i] = L.flight[iu] >= 0 ? f0[L.flight[iu]]
-                                 : point.v[L.prop[iu - (L.flight.size() - L.prop.size())]];
+               : L.flight[iu] == kPropertyState
+                   ? point.v[L.prop[L.index[iu]]]
+                   : point.propulsion.engines[L.index[iu]].thruster.rpm;
   }
   ss.u0.resize(nu);
   for (long i = 0; i < nu; ++i) ss.u0[i] = point.v[L.inputs[static_cast<std::size_t>(i)]];

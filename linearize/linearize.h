@@ -19,6 +19,9 @@ struct Selection {
   // Flight states by JSBSim name (Vt Alpha Theta Q Beta Phi P Psi R Latitude Longitude Alt).
   std::vector<std::string> states = {"Vt", "Alpha", "Theta", "Q",        "Beta",      "Phi",
                                      "P",  "Psi",   "R",     "Latitude", "Longitude", "Alt"};
+  // JSBSim's propulsion states: when engine 0 drives a propeller, Rpm0..Rpm3 (propeller RPM of
+  // engines 0..3) follow Q unless `states` names them ("Rpm0".."Rpm3" may be listed).
+  bool propeller_rpm = true;
   // States the model carries as properties, with the property holding their rate.
   std::vector<std::pair<std::string, std::string>> property_states;
   std::vector<std::string> inputs = {"fcs/throttle-cmd-norm", "fcs/aileron-cmd-norm",

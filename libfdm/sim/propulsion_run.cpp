@@ -221,6 +221,20 @@ void run_propulsion(const Model& m, const Frames& /*f*/, State& s, Discrete mode
   publish_propulsion(m, s, F, M);
 }
 
+double propeller_rpm_rate(const Model& m, const State& s, std::size_t i) {
+  const EngineModel& e = m.propulsion.engines[i];
+  if (e.thruster.type != ThrusterType::kPropeller || i >= s.propulsion.engines.size()) return 0.0;
+  State scratch = s;  // pre- and post-functions write properties
+  EngineInputs in = scratch.propulsion.inputs[i];
+  in.dt = 1e-3;  // short: the manifold (a lagged state) barely moves; the RPM change is linear
+  in.trim = true;
+  in.suspended = false;
+  EngineState es = scratch.propulsion.engines[i];
+  const double rpm = es.thruster.rpm;
+  engine_calculate(e, es, in, scratch);
+  return (es.thruster.rpm - rpm) / in.dt;
+}
+
 // FGPropulsion::GetSteadyState: each engine marches with a 0.5 s step, burning no fuel, until
 // its thrust changes by less than 1e-4 lbf for 120 steps (at most 6000 steps). A piston engine
 // on a fixed-pitch propeller has its fixed point solved instead (piston_steady_rpm), then takes

@@ -22,6 +22,10 @@ bool propulsion_init_running(const Model& m, State& s, int n);
 void gather_propulsion_inputs(const Model& m, State& s, double dt, bool suspended, bool trim);
 void apply_propulsion_commands(const Model& m, State& s);
 void propulsion_steady_state(const Model& m, State& s, Eigen::Vector3d& F, Eigen::Vector3d& M);
+// Time derivative [rpm/s] of engine i's propeller RPM in an evaluated state (the propeller's
+// leftover torque over its inertia, FGPropeller::Calculate), every other engine state held;
+// 0 for other thrusters. For linearization (JSBSim's Rpm0..Rpm3 states).
+double propeller_rpm_rate(const Model& m, const State& s, std::size_t i);
 void publish_propulsion(const Model& m, State& s, const Eigen::Vector3d& F,
                         const Eigen::Vector3d& M);
 

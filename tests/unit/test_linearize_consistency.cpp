@@ -183,7 +183,11 @@ Compare run_c172x(double deg) {
   lin::Selection sel;
   sel.states = {"Vt", "Alpha", "Theta", "Q", "Beta", "Phi", "P", "R", "Alt"};
   sel.inputs = {"fcs/elevator-cmd-norm"};
-  const Compare c = doublet_response(sim, r.state, lin::linearize(m, r.state, sel), deg / 23.0);
+  const lin::StateSpace ss = lin::linearize(m, r.state, sel);
+  // JSBSim's propulsion state follows Q: the propeller RPM, a stable lag (-1.55/s here).
+  EXPECT_EQ(ss.states[4], "Rpm0");
+  EXPECT_LT(ss.A(4, 4), 0.0);
+  const Compare c = doublet_response(sim, r.state, ss, deg / 23.0);
   std::filesystem::remove_all(o.root);
   return c;
 }
@@ -211,9 +215,9 @@ TEST(LinearizeConsistency, ElevatorDoubletF16) {
 
 TEST(LinearizeConsistency, ElevatorDoubletC172xCruise) { expect_pitch_consistent(run_c172x(1.0)); }
 
-// Known failing: the c172x speed error is first order, 0.0196 ft/s of a 0.302 ft/s peak (6.5%),
-// ratio 1.34 between 1 and 0.5 deg (not 4); likely the propeller speed, a state the linear
-// model does not carry.
+// Known failing: the c172x speed error is first order, 0.0212 ft/s of a 0.302 ft/s peak (7%),
+// ratio 1.41 between 1 and 0.5 deg (not 4). Not the propeller: with Rpm0 a state it is 0.0212
+// (0.0196 without), and the manifold settled instead of held moved it to 0.0214.
 TEST(LinearizeConsistency, DISABLED_ElevatorDoubletC172xCruiseSpeed) {
   expect_speed_second_order(run_c172x(1.0), run_c172x(0.5));
 }
