@@ -74,7 +74,7 @@ static int c172x_sweep(int n) {
   std::printf("points %d, failed %d\n", n * n, failed);
   std::printf("median trim time, warm-started: %.3f ms (median %.0f evaluations)\n",
               1e3 * median(trim_t), median(evals));
-  std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
+  std::printf("median linearization time (13 states with Rpm0, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
   return failed;
 }
 
