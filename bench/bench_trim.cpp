@@ -64,6 +64,8 @@ static int c172x_sweep(int n) {
       evals.push_back(r.iterations);
       if (!r.converged) {
         ++failed;
+        std::printf("failed: h %.0f ft, vt %.1f ft/s: %s\n", *s.h_sl_ft, *s.vt_fps,
+                    r.reason.c_str());
         continue;
       }
       warm = r.variables;
@@ -77,7 +79,11 @@ static int c172x_sweep(int n) {
   std::printf("points %d, failed %d\n", n * n, failed);
   std::printf("median trim time, warm-started: %.3f ms (median %.0f evaluations)\n",
               1e3 * median(trim_t), median(evals));
-  std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
+  std::printf("median linearization time (13 states with Rpm0, 4 inputs): %.3f ms\n",
+              1e3 * median(lin_t));
+  return failed;
+}
+
 static double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }

@@ -225,27 +225,52 @@ void run_propulsion(const Model& m, const Frames& /*f*/, State& s, Discrete mode
   publish_propulsion(m, s, F, M);
 }
 
+double propeller_rpm_rate(const Model& m, const State& s, std::size_t i) {
+  const EngineModel& e = m.propulsion.engines[i];
+  if (e.thruster.type != ThrusterType::kPropeller || i >= s.propulsion.engines.size()) return 0.0;
+  State scratch = s;  // pre- and post-functions write properties
+  EngineInputs in = scratch.propulsion.inputs[i];
+  in.dt = 1e-3;  // short: the manifold (a lagged state) barely moves; the RPM change is linear
+  in.trim = true;
+  in.suspended = false;
+  EngineState es = scratch.propulsion.engines[i];
+  const double rpm = es.thruster.rpm;
+  engine_calculate(e, es, in, scratch);
+  return (es.thruster.rpm - rpm) / in.dt;
+}
+
 // FGPropulsion::GetSteadyState: each engine marches with a 0.5 s step, burning no fuel, until
-// its thrust changes by less than 1e-4 lbf for 120 steps (at most 6000 steps).
+// its thrust changes by less than 1e-4 lbf for 120 steps (at most 6000 steps). A piston engine
+// on a fixed-pitch propeller has its fixed point solved instead (piston_steady_rpm), then takes
+// one step there; if that step still moves the RPM, it marches on from there as JSBSim does.
 void propulsion_steady_state(const Model& m, State& s, Eigen::Vector3d& F, Eigen::Vector3d& M) {
   PropulsionState& ps = s.propulsion;
   F.setZero();
   M.setZero();
-  double current = 0.0, last = -1.0;
+  double current = 0.0, last = -1.0;  // carried from engine to engine, as JSBSim's
   for (std::size_t i = 0; i < m.propulsion.engines.size(); ++i) {
+    const EngineModel& e = m.propulsion.engines[i];
     EngineInputs in = ps.inputs[i];
     in.dt = 0.5;
     in.trim = true;
     in.suspended = false;
     EngineState& es = ps.engines[i];
-    if (settle_propeller_engine(m.propulsion.engines[i], es, in, s)) {
+    // Solved rather than marched where the march is slow or unstable: any propeller engine
+    // (propulsion_steady.cpp: fixed pitch and constant speed), else a piston engine on a
+    // fixed-pitch propeller (propulsion_steady_rpm.cpp); what neither settles marches on.
+    if (settle_propeller_engine(e, es, in, s)) {
       F += es.thruster.F_body;
       M += es.thruster.M_body;
       continue;
     }
-    int steady_count = 0;
-    for (int j = 0; j < 6000 && steady_count <= 120; ++j) {
-      engine_calculate(m.propulsion.engines[i], es, in, s);
+    bool steady = false;
+    if (piston_steady_rpm(e, es, in)) {
+      const double rpm = es.thruster.rpm;
+      engine_calculate(e, es, in, s);
+      steady = std::abs(es.thruster.rpm - rpm) <= 1e-9 * rpm;
+    }
+    for (int j = 0, steady_count = 0; !steady && j < 6000 && steady_count <= 120; ++j) {
+      engine_calculate(e, es, in, s);
       last = current;
       current = es.thruster.thrust;
       steady_count = std::abs(last - current) < 0.0001 ? steady_count + 1 : 0;
