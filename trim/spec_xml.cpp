@@ -87,6 +87,8 @@ TrimSpec parse_trim_element(const Element& el, const Model& m, const State& base
     const std::string name = r->attr_or("name", "");
     remove_named(s.variables, name);
     remove_named(s.targets, name);
+    // A property tied to a variable (the presets move all throttles together) is untied.
+    for (auto& v : s.variables) std::erase(v.also, name);
   }
   return s;
 }
