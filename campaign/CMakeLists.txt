@@ -11,12 +11,20 @@ if(NOT SORTIE_HDF5_INCLUDE OR NOT SORTIE_HDF5_LIB)
   set(SORTIE_HDF5_LIB ${HDF5_C_LIBRARIES})
 endif()
 
+# The HDF5 helpers (campaign/hdf5_util.h) are their own small library, so the trim sweep and
+# linear-model exports (cli, linearize) write HDF5 the same way the archive does.
+add_library(sortie_hdf5 STATIC ${CMAKE_CURRENT_SOURCE_DIR}/hdf5_util.cpp)
+target_include_directories(sortie_hdf5 PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(sortie_hdf5 SYSTEM PUBLIC ${SORTIE_HDF5_INCLUDE})
+target_link_libraries(sortie_hdf5 PUBLIC ${SORTIE_HDF5_LIB})
+
 file(GLOB SORTIE_CAMPAIGN_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(REMOVE_ITEM SORTIE_CAMPAIGN_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/hdf5_util.cpp)
 add_library(sortie_campaign STATIC ${SORTIE_CAMPAIGN_SOURCES})
 target_include_directories(sortie_campaign PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(sortie_campaign SYSTEM PRIVATE ${SORTIE_HDF5_INCLUDE})
 target_link_libraries(sortie_campaign PUBLIC sortie_fdm sortie_trim
-                      PRIVATE ${SORTIE_HDF5_LIB} OpenSSL::Crypto OpenMP::OpenMP_CXX MPI::MPI_CXX)
+                      PRIVATE sortie_hdf5 OpenSSL::Crypto OpenMP::OpenMP_CXX MPI::MPI_CXX)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 target_compile_definitions(sortie_campaign PRIVATE
   SORTIE_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}"

@@ -174,6 +174,7 @@ void write_array(hid_t parent, const char* name, hid_t type, const void* data, h
   }
   hid_t file_type = type == H5T_NATIVE_DOUBLE  ? H5T_IEEE_F64LE
                     : type == H5T_NATIVE_INT32 ? H5T_STD_I32LE
+                    : type == H5T_NATIVE_UINT8 ? H5T_STD_U8LE
                                                : H5T_STD_U64LE;
   Handle d(check(H5Dcreate2(parent, name, file_type, sp, H5P_DEFAULT, plist, H5P_DEFAULT), name),
            H5Dclose);
@@ -206,5 +207,17 @@ std::vector<hsize_t> dims(hid_t parent, const char* name) {
 }
 
 bool exists(hid_t parent, const char* name) { return H5Lexists(parent, name, H5P_DEFAULT) > 0; }
+
+void make_parents(hid_t parent, const std::string& path) {
+  for (auto slash = path.find('/', 1); slash != std::string::npos;
+       slash = path.find('/', slash + 1)) {
+    const std::string dir = path.substr(0, slash);
+    if (!exists(parent, dir.c_str())) group(parent, dir.c_str(), true);
+  }
+}
+
+Handle object(hid_t parent, const char* name) {
+  return Handle(check(H5Oopen(parent, name, H5P_DEFAULT), name), H5Oclose);
+}
 
 }  // namespace sortie::campaign::h5

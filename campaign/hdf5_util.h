@@ -43,7 +43,7 @@ std::string read_string_scalar(hid_t parent, const char* name);
 // One element of a 1-D variable-length string dataset.
 void write_string_at(hid_t parent, const char* name, hsize_t index, const std::string& s);
 
-// 1-D or 2-D numeric datasets (type: H5T_NATIVE_DOUBLE / INT32 / UINT64).
+// 1-D or 2-D numeric datasets (type: H5T_NATIVE_DOUBLE / INT32 / UINT64 / UINT8).
 void write_array(hid_t parent, const char* name, hid_t type, const void* data, hsize_t rows,
                  hsize_t cols, bool chunk_rows);
 void write_row(hid_t parent, const char* name, hid_t type, const void* data, hsize_t row,
@@ -51,5 +51,10 @@ void write_row(hid_t parent, const char* name, hid_t type, const void* data, hsi
 void read_array(hid_t parent, const char* name, hid_t type, void* data);
 std::vector<hsize_t> dims(hid_t parent, const char* name);
 bool exists(hid_t parent, const char* name);
+// Creates the groups of a path's directories ("a/b/c" -> a, a/b) that do not exist yet, so a
+// dataset can be named by a property path.
+void make_parents(hid_t parent, const std::string& path);
+// Any object (group or dataset) by path, for attributes.
+Handle object(hid_t parent, const char* name);
 
 }  // namespace sortie::campaign::h5

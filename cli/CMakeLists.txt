@@ -2,5 +2,5 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sortie_version
 file(GLOB SORTIE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(sortie ${SORTIE_CLI_SOURCES})
 target_include_directories(sortie PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_SOURCE_DIR})
-target_link_libraries(sortie PRIVATE sortie_fdm sortie_trim sortie_linearize sortie_campaign)
+target_link_libraries(sortie PRIVATE sortie_fdm sortie_trim sortie_linearize sortie_campaign sortie_hdf5)
 target_compile_definitions(sortie PRIVATE SORTIE_REPORTS_DIR="${CMAKE_SOURCE_DIR}/reports")

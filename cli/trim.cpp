@@ -1,7 +1,8 @@
 // `sortie trim`: trim an aircraft (JSBSim mode preset, standalone trim file, or command-line
-// variables/targets), optionally over an envelope sweep written as CSV.
+// variables/targets), optionally over an envelope sweep written as CSV or HDF5.
 #include "trim/trim.h"
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <optional>
@@ -10,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/json.h"
 #include "cli/trim_run.h"
+#include "cli/trim_sweep.h"
 #include "libfdm/parse/element.h"
 #include "libfdm/sim/simulation.h"
 #include "trim/spec_xml.h"
@@ -34,6 +36,7 @@ struct TrimArgs {
   std::optional<double> vt, altitude, turn_rate, pitch_rate;
   std::vector<SweepAxis> sweep;
   bool json = false, verbose = false, help = false;
+  std::string command_line;  // for the HDF5 sweep's attributes
 };
 
 std::optional<std::string> opt(const std::string& a, const char* key) {
@@ -131,15 +134,16 @@ TrimArgs parse(const std::vector<std::string>& args) {
 }
 
 void usage() {
-  std::cout << "usage: sortie trim --root=DIR (--aircraft=NAME [--initfile=NAME] | --script=FILE)\n"
-               "         [--mode=longitudinal|full|pullup|turn] [--nlf=N] [--spec=TRIMFILE.xml]\n"
-               "         [--vt=FPS] [--altitude=FT] [--turn-rate=RAD_S] [--pitch-rate=RAD_S]\n"
-               "         [--var=NAME:LO:HI[:INIT]]... [--target=NAME=VALUE[:TOL]]...\n"
-               "         [--state=VALUE:RATE:LO:HI]... [--property=NAME=VALUE]...\n"
-               "         [--algorithm=slsqp|cobyla|bobyqa|nelder-mead|auglag]\n"
-               "         [--sweep=NAME=START:STOP:STEP]... [--sweep-output=FILE.csv] [--json] "
-               "[--verbose]\n"
-               "Exit status 0 when the trim converged, 1 when it failed (the reason is printed).\n";
+  std::cout
+      << "usage: sortie trim --root=DIR (--aircraft=NAME [--initfile=NAME] | --script=FILE)\n"
+         "         [--mode=longitudinal|full|pullup|turn] [--nlf=N] [--spec=TRIMFILE.xml]\n"
+         "         [--vt=FPS] [--altitude=FT] [--turn-rate=RAD_S] [--pitch-rate=RAD_S]\n"
+         "         [--var=NAME:LO:HI[:INIT]]... [--target=NAME=VALUE[:TOL]]...\n"
+         "         [--state=VALUE:RATE:LO:HI]... [--property=NAME=VALUE]...\n"
+         "         [--algorithm=slsqp|cobyla|bobyqa|nelder-mead|auglag]\n"
+         "         [--sweep=NAME=START:STOP:STEP]... [--sweep-output=FILE.csv|FILE.h5] [--json] "
+         "[--verbose]\n"
+         "Exit status 0 when the trim converged, 1 when it failed (the reason is printed).\n";
 }
 
 trim::TrimSpec build_spec(const TrimArgs& a, const Model& m, const State& base) {
@@ -203,6 +207,26 @@ void print_text(const trim::TrimResult& r) {
 
 int trim_sweep(const TrimArgs& a, Simulation& sim, trim::TrimSpec spec);
 
+namespace {
+
+// CSV to stdout or FILE.csv; HDF5 when the name ends in .h5.
+void write_sweep(const std::string& file, const SweepTable& t) {
+  if (file.empty()) return write_sweep_csv(t, std::cout);
+  if (std::filesystem::path(file).extension() == ".h5") return write_sweep_h5(t, file);
+  std::ofstream out(file);
+  if (!out) throw std::invalid_argument("--sweep-output: cannot write " + file);
+  write_sweep_csv(t, out);
+}
+
+std::string command_line(const std::vector<std::string>& args) {
+  std::string s = "sortie trim";
+  for (const auto& a : args)
+    s += a.find_first_of(" \t\"'") == std::string::npos ? " " + a : " '" + a + "'";
+  return s;
+}
+
+}  // namespace
+
 TrimRun trim_from_args(const std::vector<std::string>& args) {
   TrimArgs a = parse(args);
   Simulation sim = Simulation::load(a.run);
@@ -216,6 +240,7 @@ int trim_command(const std::vector<std::string>& args) {
   try {
     TrimArgs a = parse(args);
     if (a.help) return usage(), 0;
+    a.command_line = command_line(args);
     Simulation sim = Simulation::load(a.run);
     sim.run_ic();
     trim::TrimSpec spec = build_spec(a, sim.model(), sim.state());
@@ -235,6 +260,9 @@ int trim_command(const std::vector<std::string>& args) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "sortie trim: " << e.what() << "\n";
     return 2;
+  } catch (const std::runtime_error& e) {  // HDF5 output
+    std::cerr << "sortie trim: " << e.what() << "\n";
+    return 2;
   }
 }
 
@@ -250,28 +278,27 @@ int trim_sweep(const TrimArgs& a, Simulation& sim, trim::TrimSpec spec) {
       values.back().push_back(x);
     total *= values.back().size();
   }
-  std::ofstream file;
-  if (!a.sweep_csv.empty()) file.open(a.sweep_csv);
-  std::ostream& out = a.sweep_csv.empty() ? std::cout : file;
-  out.precision(12);
-  bool header = false;
+  SweepTable table;
+  table.command_line = a.command_line;
+  for (const auto& ax : a.sweep) table.parameters.push_back(ax.name);
   int failures = 0;
   std::vector<std::pair<std::string, double>> warm;
   for (std::size_t k = 0; k < total; ++k) {
     State base = sim.state();
     trim::TrimSpec s = spec;
     std::size_t rem = k;
-    std::vector<double> point(a.sweep.size());
+    SweepTable::Row row;
+    row.point.resize(a.sweep.size());
     for (std::size_t i = a.sweep.size(); i-- > 0;) {
-      point[i] = values[i][rem % values[i].size()];
+      row.point[i] = values[i][rem % values[i].size()];
       rem /= values[i].size();
       const auto& name = a.sweep[i].name;
       if (name == "vt")
-        s.vt_fps = point[i];
+        s.vt_fps = row.point[i];
       else if (name == "altitude")
-        s.h_sl_ft = point[i];
+        s.h_sl_ft = row.point[i];
       else if (auto id = m.props.find(name))
-        base.v[*id] = point[i];
+        base.v[*id] = row.point[i];
       else
         throw std::invalid_argument("--sweep: unknown property \"" + name + "\"");
     }
@@ -281,22 +308,19 @@ int trim_sweep(const TrimArgs& a, Simulation& sim, trim::TrimSpec spec) {
     const trim::TrimResult r = trim::solve(m, base, s);
     if (r.converged) warm = r.variables;
     failures += r.converged ? 0 : 1;
-    if (!header) {
-      for (const auto& ax : a.sweep) out << ax.name << ",";
-      out << "converged";
-      for (const auto& [n, x] : r.variables) out << "," << n;
-      for (const auto& [n, x] : r.residuals) out << ",residual:" << n;
-      out << ",iterations,seconds,reason\n";
-      header = true;
+    if (table.rows.empty()) {
+      for (const auto& [n, x] : r.variables) table.variables.push_back(n);
+      for (const auto& [n, x] : r.residuals) table.residuals.push_back(n);
     }
-    for (double x : point) out << x << ",";
-    out << (r.converged ? 1 : 0);
-    for (const auto& [n, x] : r.variables) out << "," << x;
-    for (const auto& [n, x] : r.residuals) out << "," << x;
-    std::string reason = r.reason;
-    std::replace(reason.begin(), reason.end(), '"', '\'');
-    out << "," << r.iterations << "," << r.seconds << ",\"" << reason << "\"\n";
+    for (const auto& [n, x] : r.variables) row.variables.push_back(x);
+    for (const auto& [n, x] : r.residuals) row.residuals.push_back(x);
+    row.converged = r.converged;
+    row.iterations = r.iterations;
+    row.seconds = r.seconds;
+    row.reason = r.reason;
+    table.rows.push_back(std::move(row));
   }
+  write_sweep(a.sweep_csv, table);
   std::cerr << "sortie trim: " << total - failures << " of " << total << " points converged\n";
   return failures == 0 ? 0 : 1;
 }

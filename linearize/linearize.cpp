@@ -87,31 +87,6 @@ void set_flight(const Model& m, const std::array<double, kFlightCount>& f, State
   s.x.w_bi = Vector3d(f[kP], f[kQ], f[kR]) + Ti2b * omega;
 }
 
-// Time derivatives of the flight states from an evaluated state.
-std::array<double, kFlightCount> flight_rates(const Model& m, const State& s) {
-  const auto& v = s.v;
-  const CoreSlots& k = m.s;
-  const double u = v[k.u_aero], vv = v[k.v_aero], w = v[k.w_aero];
-  const double ud = v[k.udot], vd = v[k.vdot], wd = v[k.wdot];
-  const double vt = std::sqrt(u * u + vv * vv + w * w), uw2 = u * u + w * w;
-  const double vtdot = (u * ud + vv * vd + w * wd) / vt;
-  const double adot = (u * wd - w * ud) / uw2;
-  const double bdot = (vd * vt - vv * vtdot) / (vt * std::sqrt(uw2));
-  const double radius = v[k.radius];
-  return {vtdot,
-          adot,
-          v[k.thetadot],
-          v[k.qdot],
-          bdot,
-          v[k.phidot],
-          v[k.pdot],
-          v[k.psidot],
-          v[k.rdot],
-          v[k.v_north] / radius,
-          v[k.v_east] / (radius * std::cos(v[k.lat_gc_rad])),
-          v[k.hdot]};
-}
-
 constexpr int kPropertyState = -1, kRpmState = -2;
 
 struct Layout {
