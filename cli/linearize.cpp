@@ -5,6 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/trim_run.h"
+#include "sortie_version.h"
 
 namespace sortie::cli {
 
@@ -18,7 +19,7 @@ std::optional<std::string> opt(const std::string& a, const char* key) {
 
 void usage() {
   std::cout << "usage: sortie linearize <sortie trim options> [--json] [--mat=FILE.mat] "
-               "[--sce=FILE.sce]\n"
+               "[--sce=FILE.sce] [--h5=FILE.h5]\n"
                "         [--subset=longitudinal|lateral] [--richardson] [--step=REL]\n"
                "         [--states=Vt,Alpha,...] [--inputs=PROP,...] [--outputs=PROP,...]\n"
                "         [--property-state=VALUE:RATE]...\n"
@@ -51,12 +52,20 @@ void print_text(const lin::StateSpace& ss, const std::vector<lin::Mode>& ms) {
               << " s\n";
 }
 
+std::vector<std::pair<std::string, std::string>> provenance(const std::vector<std::string>& args) {
+  std::string cmd = "sortie linearize";
+  for (const auto& a : args)
+    cmd += a.find_first_of(" \t\"'") == std::string::npos ? " " + a : " '" + a + "'";
+  return {
+      {"sortie_version", SORTIE_VERSION}, {"git_commit", SORTIE_GIT_COMMIT}, {"command_line", cmd}};
+}
+
 }  // namespace
 
 int linearize_command(const std::vector<std::string>& args) {
   std::vector<std::string> trim_args;
   lin::Selection sel;
-  std::string mat, sce, subset;
+  std::string mat, sce, h5, subset;
   bool json = false;
   try {
     for (const auto& a : args) {
@@ -70,6 +79,8 @@ int linearize_command(const std::vector<std::string>& args) {
         mat = *v;
       else if ((v = opt(a, "--sce")))
         sce = *v;
+      else if ((v = opt(a, "--h5")))
+        h5 = *v;
       else if ((v = opt(a, "--subset")))
         subset = *v;
       else if ((v = opt(a, "--step")))
@@ -103,6 +114,7 @@ int linearize_command(const std::vector<std::string>& args) {
     const auto ms = lin::modes(ss);
     if (!mat.empty()) lin::write_mat(ss, ms, mat);
     if (!sce.empty()) lin::write_sce(ss, sce);
+    if (!h5.empty()) lin::write_h5(ss, ms, h5, provenance(args));
     if (json)
       std::cout << lin::to_json(ss, ms) << "\n";
     else

@@ -82,6 +82,11 @@ std::vector<Mode> modes(const StateSpace& ss);
 std::string to_json(const StateSpace& ss, const std::vector<Mode>& modes);
 void write_mat(const StateSpace& ss, const std::vector<Mode>& modes,
                const std::filesystem::path& file);
+// HDF5: /A /B /C /D (row-major float64), names and units, x0 u0 y0, /modes; `attributes` are
+// written on the root group (version, command line). Throws std::runtime_error when HDF5 fails.
+void write_h5(const StateSpace& ss, const std::vector<Mode>& modes,
+              const std::filesystem::path& file,
+              const std::vector<std::pair<std::string, std::string>>& attributes = {});
 // JSBSim's <aircraft>_lin.sce (Scicoslab syslin), in JSBSim's layout.
 void write_sce(const StateSpace& ss, const std::filesystem::path& file);
 
