@@ -24,7 +24,7 @@ add_library(sortie_campaign STATIC ${SORTIE_CAMPAIGN_SOURCES})
 target_include_directories(sortie_campaign PUBLIC ${CMAKE_SOURCE_DIR})
 target_include_directories(sortie_campaign SYSTEM PRIVATE ${SORTIE_HDF5_INCLUDE})
 target_link_libraries(sortie_campaign PUBLIC sortie_fdm sortie_trim
-                      PRIVATE sortie_hdf5 OpenSSL::Crypto OpenMP::OpenMP_CXX MPI::MPI_CXX)
+                      PRIVATE sortie_linearize sortie_hdf5 OpenSSL::Crypto OpenMP::OpenMP_CXX MPI::MPI_CXX)
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _bt)
 target_compile_definitions(sortie_campaign PRIVATE
   SORTIE_CXX_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${_bt}}"

@@ -57,6 +57,8 @@ struct ArchiveWriter::Impl {
   Handle file;
   int runs = 0;
   hsize_t n_metrics = 0;
+  bool trim = false, linear = false;
+  hsize_t n_vars = 0, n_res = 0, n_a = 0, n_b = 0;
 };
 
 ArchiveWriter::ArchiveWriter() : impl_(std::make_unique<Impl>()) {}
@@ -79,6 +81,70 @@ void write_inputs(hid_t f, const ArchiveHeader& h) {
     h5::attr_string(d, "path", in.path);
     h5::attr_string(d, "role", in.role);
     h5::attr_string(d, "sha256", in.sha256);
+  }
+}
+
+// runs x cols of NaN (nothing when cols is 0).
+void nan_table(hid_t g, const char* name, hsize_t runs, hsize_t cols) {
+  if (!cols) return;
+  const std::vector<double> v(runs * cols, std::numeric_limits<double>::quiet_NaN());
+  h5::write_array(g, name, H5T_NATIVE_DOUBLE, v.data(), runs, cols, false);
+}
+
+void write_trim_tables(hid_t f, const TrimLayout& t, hsize_t runs) {
+  if (!t.enabled) return;
+  {
+    Handle g = h5::group(f, "trim", true);
+    h5::write_strings(g, "variable_names", t.variables);
+    h5::write_strings(g, "residual_names", t.residuals);
+    nan_table(g, "values", runs, t.variables.size());
+    nan_table(g, "residuals", runs, t.residuals.size());
+    const std::vector<int> status(runs, -1);
+    h5::write_array(g, "converged", H5T_NATIVE_INT32, status.data(), runs, 0, false);
+    h5::write_strings(g, "reason", std::vector<std::string>(runs));
+  }
+  if (!t.linearize) return;
+  Handle g = h5::group(f, "linear", true);
+  h5::write_strings(g, "states", t.states);
+  h5::write_strings(g, "inputs", t.inputs);
+  h5::write_strings(g, "state_units", t.state_units);
+  const hsize_t n = t.states.size(), m = t.inputs.size();
+  nan_table(g, "A", runs, n * n);
+  nan_table(g, "B", runs, n * m);
+}
+
+void write_trim_row(hid_t f, const ArchiveWriter::Impl& w, hsize_t row, const RunResult& r) {
+  if (!w.trim) return;
+  {
+    Handle g = h5::group(f, "trim", false);
+    if (w.n_vars && r.trim_values.size() == w.n_vars)
+      h5::write_row(g, "values", H5T_NATIVE_DOUBLE, r.trim_values.data(), row, w.n_vars);
+    if (w.n_res && r.trim_residuals.size() == w.n_res)
+      h5::write_row(g, "residuals", H5T_NATIVE_DOUBLE, r.trim_residuals.data(), row, w.n_res);
+    h5::write_row(g, "converged", H5T_NATIVE_INT32, &r.trim_status, row, 1);
+    h5::write_string_at(g, "reason", row, r.trim_reason);
+  }
+  if (!w.linear) return;
+  Handle g = h5::group(f, "linear", false);
+  if (w.n_a && r.linear_a.size() == w.n_a)
+    h5::write_row(g, "A", H5T_NATIVE_DOUBLE, r.linear_a.data(), row, w.n_a);
+  if (w.n_b && r.linear_b.size() == w.n_b)
+    h5::write_row(g, "B", H5T_NATIVE_DOUBLE, r.linear_b.data(), row, w.n_b);
+}
+
+void trim_sizes(hid_t f, ArchiveWriter::Impl& w) {
+  w.trim = h5::exists(f, "trim");
+  w.linear = h5::exists(f, "linear");
+  if (w.trim) {
+    Handle g = h5::group(f, "trim", false);
+    w.n_vars = h5::read_strings(g, "variable_names").size();
+    w.n_res = h5::read_strings(g, "residual_names").size();
+  }
+  if (w.linear) {
+    Handle g = h5::group(f, "linear", false);
+    const hsize_t n = h5::read_strings(g, "states").size();
+    w.n_a = n * n;
+    w.n_b = n * h5::read_strings(g, "inputs").size();
   }
 }
 
@@ -118,6 +184,7 @@ void write_tables(hid_t f, const ArchiveHeader& h) {
     h5::write_strings(g, "names", h.metric_names);
     h5::write_strings(g, "units", h.metric_units);
   }
+  write_trim_tables(f, h.trim, runs);
   {
     Handle g = h5::group(f, "timeseries", true);
     std::vector<std::string> ch{"time"};
@@ -142,6 +209,7 @@ ArchiveWriter ArchiveWriter::create(const std::filesystem::path& file, const Arc
   }
   write_inputs(w.impl_->file, h);
   write_tables(w.impl_->file, h);
+  trim_sizes(w.impl_->file, *w.impl_);
   H5Fflush(w.impl_->file, H5F_SCOPE_GLOBAL);
   return w;
 }
@@ -155,6 +223,7 @@ ArchiveWriter ArchiveWriter::open(const std::filesystem::path& file) {
   w.impl_->runs = static_cast<int>(h5::dims(g, "status").at(0));
   Handle m = h5::group(w.impl_->file, "metrics", false);
   w.impl_->n_metrics = h5::read_strings(m, "names").size();
+  trim_sizes(w.impl_->file, *w.impl_);
   return w;
 }
 
@@ -183,6 +252,7 @@ void ArchiveWriter::write_run(int k, const RunResult& r) {
     if (impl_->n_metrics)
       h5::write_row(g, "values", H5T_NATIVE_DOUBLE, r.metrics.data(), row, impl_->n_metrics);
   }
+  write_trim_row(f, *impl_, row, r);
   Handle g = h5::group(f, "runs", false);
   h5::write_string_at(g, "message", row, r.message);
   h5::write_row(g, "seed", H5T_NATIVE_UINT64, &r.seed, row, 1);

@@ -29,6 +29,7 @@ struct ArchiveHeader {
   std::vector<std::string> param_names, param_units, param_origins;
   std::vector<double> samples;  // runs x params, row-major
   std::vector<std::string> metric_names, metric_units, channel_names;
+  TrimLayout trim;  // /trim and /linear when enabled
 };
 
 class ArchiveWriter {
@@ -45,9 +46,10 @@ class ArchiveWriter {
   void write_run(int k, const RunResult& r);
   void set_provenance(const std::string& key, const std::string& value);
 
+  struct Impl;  // archive.cpp
+
  private:
   ArchiveWriter();
-  struct Impl;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -130,6 +130,7 @@ ArchiveHeader make_header(const CampaignOptions& o, const CampaignSpec& spec, co
   h.metric_names = w.metric_names();
   h.metric_units = w.metric_units();
   h.channel_names = w.channel_names();
+  h.trim = w.trim_layout();
   return h;
 }
 

@@ -42,6 +42,13 @@ std::vector<char> pack(int k, const RunResult& r) {
   for (double x : r.metrics) put(b, x);
   put(b, r.series.size());
   for (double x : r.series) put(b, x);
+  put(b, r.trim_status);
+  put(b, r.trim_reason.size());
+  b.insert(b.end(), r.trim_reason.begin(), r.trim_reason.end());
+  for (const auto* v : {&r.trim_values, &r.trim_residuals, &r.linear_a, &r.linear_b}) {
+    put(b, v->size());
+    for (double x : *v) put(b, x);
+  }
   return b;
 }
 
@@ -60,6 +67,14 @@ RunResult unpack(const std::vector<char>& b, int& k) {
   for (double& x : r.metrics) x = get<double>(p);
   r.series.resize(get<std::size_t>(p));
   for (double& x : r.series) x = get<double>(p);
+  r.trim_status = get<int>(p);
+  const auto nr = get<std::size_t>(p);
+  r.trim_reason.assign(p, nr);
+  p += nr;
+  for (auto* v : {&r.trim_values, &r.trim_residuals, &r.linear_a, &r.linear_b}) {
+    v->resize(get<std::size_t>(p));
+    for (double& x : *v) x = get<double>(p);
+  }
   return r;
 }
 

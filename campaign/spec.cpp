@@ -242,6 +242,16 @@ void parse_body(const Element& root, CampaignSpec& s) {
       s.criteria.push_back(cr);
     }
   for (const Element* e : root.children_named("stop")) s.stops.push_back(condition_child(*e));
+  if (const Element* e = root.child("trim")) {
+    TrimRequest t;
+    t.loc = e->loc;
+    t.mode = e->attr_or("mode", "full");
+    t.spec_file = e->attr_or("spec", "");
+    const std::string lin = e->attr_or("linearize", "false");
+    if (lin != "true" && lin != "false") e->fail("linearize= must be true or false");
+    t.linearize = lin == "true";
+    s.trim = t;
+  }
 }
 
 }  // namespace

@@ -57,6 +57,15 @@ struct RecordSpec {
   std::vector<SourceLoc> locs;
 };
 
+// <trim mode="full" spec="FILE.xml" linearize="true"/>: a trim (and linear model) of each
+// run's dispersed initial state, recorded in /trim and /linear. The flight is not changed.
+struct TrimRequest {
+  std::string mode = "full";        // sortie trim's --mode preset, when no spec file
+  std::filesystem::path spec_file;  // a <trim> file, relative to the JSBSim root
+  bool linearize = false;
+  SourceLoc loc;
+};
+
 struct CampaignSpec {
   std::shared_ptr<Element> document;  // the parsed file (the specs point into it)
   std::string text;                   // the file verbatim
@@ -79,6 +88,7 @@ struct CampaignSpec {
   std::vector<MetricSpec> metrics;
   std::vector<CriterionSpec> criteria;
   std::vector<const Element*> stops;  // condition elements: the run ends (ok) when one holds
+  std::optional<TrimRequest> trim;
 };
 
 // Parse a campaign file, or its text (replay: the text stored in the archive, with the root

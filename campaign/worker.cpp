@@ -89,6 +89,7 @@ Worker::Worker(const CampaignSpec& spec) : impl_(std::make_unique<Impl>(spec)) {
   w.initial = w.sim.snapshot();
   setup_parameters(w);
   setup_recording(w);
+  setup_trim(w);
 }
 
 Worker::~Worker() = default;
@@ -98,6 +99,7 @@ const std::vector<Parameter>& Worker::parameters() const { return impl_->params;
 const std::vector<std::string>& Worker::channel_names() const { return impl_->channel_names; }
 const std::vector<std::string>& Worker::metric_names() const { return impl_->metric_names; }
 const std::vector<std::string>& Worker::metric_units() const { return impl_->metric_units; }
+const TrimLayout& Worker::trim_layout() const { return impl_->trim; }
 const std::vector<std::filesystem::path>& Worker::input_files() const { return impl_->inputs; }
 
 Sampler Worker::make_sampler() const {
@@ -249,6 +251,7 @@ RunResult Worker::run(int index, const std::vector<double>& values) {
     if (!(s.x.r_eci.allFinite() && s.x.v_eci.allFinite() && s.x.q_i2b.allFinite() &&
           s.x.w_bi.allFinite()))
       return finish(kNonFinite, "initial state is non-finite");
+    record_trim(w, s, r);
     long frame = 0;
     rec.frame(s, frame, s.rng);
     bool going = true;

@@ -45,6 +45,18 @@ struct RunResult {
   std::vector<double> metrics;  // NaN where absent
   std::vector<double> series;   // frames x (1 + channels), row-major
   int frames = 0;
+  // <trim> in the campaign file: the trim of the run's initial state (TrimLayout's order).
+  int trim_status = -1;  // -1 not trimmed (no <trim>, or the run failed before), 0 failed, 1 ok
+  std::string trim_reason;
+  std::vector<double> trim_values, trim_residuals;  // NaN when not trimmed
+  std::vector<double> linear_a, linear_b;           // row-major n x n, n x m; NaN when absent
+};
+
+// Names of the per-run trim and linear model columns (empty when the campaign asks none).
+struct TrimLayout {
+  bool enabled = false, linearize = false;
+  std::vector<std::string> variables, residuals;         // trim variables, targets
+  std::vector<std::string> states, inputs, state_units;  // linear model
 };
 
 class Worker {
@@ -58,6 +70,7 @@ class Worker {
   const std::vector<std::string>& channel_names() const;
   const std::vector<std::string>& metric_names() const;
   const std::vector<std::string>& metric_units() const;
+  const TrimLayout& trim_layout() const;
   // Every input file read (the campaign file first), as absolute paths, and their paths
   // relative to the JSBSim root (".." for the campaign file's place).
   const std::vector<std::filesystem::path>& input_files() const;

@@ -39,12 +39,18 @@ struct Worker::Impl {
   std::vector<std::filesystem::path> inputs;
   std::optional<Element> init_el;  // the init file, when it carries dispersions
   std::vector<IcElementSite> ic_sites;
-  int record_stride = 0;  // frames between recorded rows; 0: no time series
+  TrimLayout trim;
+  std::optional<Element> trim_el;  // the <trim> spec file, parsed once
+  int record_stride = 0;           // frames between recorded rows; 0: no time series
   PropId mass = kNoProp, ixx = kNoProp, iyy = kNoProp, izz = kNoProp, ixy = kNoProp, ixz = kNoProp,
          iyz = kNoProp;
 };
 
 void setup_parameters(Worker::Impl& w);
+// run_trim.cpp: the layout from a trim of the nominal initial state; per run, the trim (and
+// linear model) of the run's evaluated initial state `s` into r. Never throws from record_trim.
+void setup_trim(Worker::Impl& w);
+void record_trim(Worker::Impl& w, const State& s, RunResult& r);
 void setup_recording(Worker::Impl& w);
 // inputs.cpp: every file the load read (campaign file first) and the dispersion= attributes
 // found in them that the model did not consume (file:line, element name).
