@@ -71,6 +71,10 @@ std::vector<fs::path> find_input_files(const CampaignSpec& spec, fs::path* init_
       if (const std::string* f = o->attr("file"))
         if (auto p = resolve(*f, {root, script.parent_path()})) add_file(*p, root, root, out, seen);
   }
+  if (spec.trim && !spec.trim->spec_file.empty()) {  // <trim spec=>: replay needs it too
+    const fs::path t = fs::weakly_canonical(root / spec.trim->spec_file);
+    if (seen.insert(t).second) out.push_back(t);
+  }
   const fs::path aircraft_dir = root / "aircraft" / aircraft;
   add_file(fs::weakly_canonical(aircraft_dir / (aircraft + ".xml")), root, aircraft_dir, out, seen);
   if (!init.empty()) {
