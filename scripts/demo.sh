@@ -5,16 +5,18 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-# Only the executable: the demo must finish in a few minutes on a fresh 2-core machine.
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-ninja -C build sortie >/dev/null
+# Only the executable, optimised as the test build (-O2) but without debug information (a
+# quarter less compile time): the demo must finish in under 5 minutes on a fresh 2-core machine.
+# Its own build folder, so that the test build's stays as it is.
+cmake -S . -B build-demo -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG" >/dev/null
+ninja -C build-demo sortie >/dev/null
 out="${SORTIE_DEMO_OUT:-$PWD/out/demo}"
 mkdir -p "$out"
 archive="$out/bigstik-aileron-roll.h5"
 rm -f "$archive"
 start=$(date +%s)
-./build/cli/sortie campaign campaigns/bigstik-aileron-roll.xml --output "$archive"
-./build/cli/sortie report "$archive"
+./build-demo/cli/sortie campaign campaigns/bigstik-aileron-roll.xml --output "$archive"
+./build-demo/cli/sortie report "$archive"
 echo
 echo "demo: Big Stik aileron-roll campaign flown in $(( $(date +%s) - start )) s"
 echo "demo: archive  $archive"
