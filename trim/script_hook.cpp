@@ -6,30 +6,12 @@
 #include "libfdm/sim/dynamics.h"
 #include "libfdm/sim/propagate.h"
 #include "trim/jsbsim_classic.h"
+#include "trim/simple_trim.h"
 #include "trim/trim.h"
 
 namespace sortie::trim {
 
 namespace {
-
-const char* mode_name(int mode) {
-  switch (mode) {
-    case 0:
-      return "longitudinal";
-    case 1:
-      return "full";
-    case 2:
-      return "ground";
-    case 3:
-      return "pullup";
-    case 4:
-      return "full";  // custom: JSBSim's user-built trim; the full set here
-    case 5:
-      return "turn";
-    default:
-      return nullptr;
-  }
-}
 
 // JSBSim trims a copy of its initial conditions (FGTrim's fgic): the position, airspeed,
 // flight-path angle, heading and bank come from the IC with the body rates zeroed, while
@@ -57,7 +39,7 @@ std::string run_classic(Simulation& sim, int mode) {
   InitialConditions ic = sim.initial_conditions();
   const ClassicResult r = classic_trim(sim.model(), sim.state(), ic, mode);
   std::ostringstream os;
-  os << "\n  Trim (" << mode_name(mode) << ", JSBSim classic) "
+  os << "\n  Trim (" << jsbsim_mode_name(mode) << ", JSBSim classic) "
      << (r.converged ? "successful" : "FAILED") << ": " << r.iterations << " iterations, "
      << r.evaluations << " evaluations, " << r.seconds << " s\n";
   for (std::size_t i = 0; i < r.controls.size(); ++i)
@@ -76,7 +58,7 @@ std::string run_classic(Simulation& sim, int mode) {
 }  // namespace
 
 std::string trim_simulation(Simulation& sim, int mode, double nlf) {
-  const char* name = mode_name(mode);
+  const char* name = jsbsim_mode_name(mode);
   if (!name) return "unknown trim mode " + std::to_string(mode);
   const Model& m = sim.model();
   try {

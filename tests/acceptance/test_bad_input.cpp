@@ -12,11 +12,7 @@ namespace fs = std::filesystem;
 using sortie::test::make_temp_dir;
 using sortie::test::run_command;
 using sortie::test::sortie_exe;
-
-void write(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
+using sortie::test::write_file;
 
 std::string aircraft(const std::string& extra) {
   return "<?xml version=\"1.0\"?>\n<fdm_config name=\"bad\">\n"
@@ -31,13 +27,14 @@ std::string aircraft(const std::string& extra) {
 void expect_refused(const std::string& aircraft_xml, const std::vector<std::string>& needles,
                     const std::string& extra_args = "--end-time=1") {
   const fs::path root = make_temp_dir("badinput");
-  write(root / "aircraft/bad/bad.xml", aircraft_xml);
-  const auto r = run_command(sortie_exe().string() + " run --root=" + root.string() +
-                                 " --aircraft=bad " + extra_args,
-                             root);
+  write_file(root / "aircraft/bad/bad.xml", aircraft_xml);
+  const auto r = run_command(
+      sortie_exe().string() + " run --root=" + root.string() + " --aircraft=bad " + extra_args,
+      root);
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_LT(r.exit_code, 128) << "crashed: " << r.output;
-  for (const auto& n : needles) EXPECT_NE(r.output.find(n), std::string::npos) << n << "\n" << r.output;
+  for (const auto& n : needles)
+    EXPECT_NE(r.output.find(n), std::string::npos) << n << "\n" << r.output;
   fs::remove_all(root);
 }
 
@@ -87,12 +84,11 @@ TEST(BadInput, UnsortedTableBreakpoints) {
 
 TEST(BadInput, InitFileForMissingAircraft) {
   const fs::path root = make_temp_dir("badinput");
-  write(root / "scripts/s.xml",
-        "<runscript><use aircraft=\"ghost\" initialize=\"reset00\"/>\n"
-        "<run start=\"0\" end=\"1\" dt=\"0.01\"/></runscript>\n");
-  const auto r = run_command(sortie_exe().string() + " run --root=" + root.string() +
-                                 " --script=scripts/s.xml",
-                             root);
+  write_file(root / "scripts/s.xml",
+             "<runscript><use aircraft=\"ghost\" initialize=\"reset00\"/>\n"
+             "<run start=\"0\" end=\"1\" dt=\"0.01\"/></runscript>\n");
+  const auto r = run_command(
+      sortie_exe().string() + " run --root=" + root.string() + " --script=scripts/s.xml", root);
   EXPECT_NE(r.exit_code, 0);
   EXPECT_LT(r.exit_code, 128) << r.output;
   EXPECT_NE(r.output.find("ghost"), std::string::npos) << r.output;

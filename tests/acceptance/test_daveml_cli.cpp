@@ -16,11 +16,7 @@ namespace fs = std::filesystem;
 using sortie::test::make_temp_dir;
 using sortie::test::run_command;
 using sortie::test::sortie_exe;
-
-void write(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
+using sortie::test::write_file;
 
 // y = 3 x with one check case expecting y = `want` at x = 2; `extra` goes before </DAVEfunc>.
 std::string model(double want, const std::string& extra = "") {
@@ -42,7 +38,7 @@ std::string model(double want, const std::string& extra = "") {
 }
 
 sortie::test::CommandResult check(const fs::path& dir, const std::string& text) {
-  write(dir / "m.dml", text);
+  write_file(dir / "m.dml", text);
   return run_command(sortie_exe().string() + " check-model m.dml", dir);
 }
 
@@ -109,22 +105,23 @@ const char* kCx =
 
 TEST(DavemlCli, AircraftTakesAerodynamicsFromDaveml) {
   const fs::path root = make_temp_dir("dml-aircraft");
-  write(root / "aircraft/dm/cx.dml", kCx);
-  write(root / "aircraft/dm/dm.xml",
-        aircraft("      <input var=\"angleOfAttack\" property=\"aero/alpha-deg\" unit=\"DEG\"/>\n"
-                 "      <output var=\"cx\" property=\"aero/coefficient/CX\"/>\n"));
+  write_file(root / "aircraft/dm/cx.dml", kCx);
+  write_file(
+      root / "aircraft/dm/dm.xml",
+      aircraft("      <input var=\"angleOfAttack\" property=\"aero/alpha-deg\" unit=\"DEG\"/>\n"
+               "      <output var=\"cx\" property=\"aero/coefficient/CX\"/>\n"));
   auto r = run_command(
       sortie_exe().string() + " run --root=" + root.string() + " --aircraft=dm --end-time=0.1",
       root);
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  write(root / "aircraft/dm/dm.xml",
-        aircraft("      <input var=\"angleOfAttac\" property=\"aero/alpha-deg\"/>\n"));
+  write_file(root / "aircraft/dm/dm.xml",
+             aircraft("      <input var=\"angleOfAttac\" property=\"aero/alpha-deg\"/>\n"));
   r = run_command(sortie_exe().string() + " run --root=" + root.string() + " --aircraft=dm", root);
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("dm.xml:8: \"angleOfAttac\" is not a variable of"), std::string::npos)
       << r.output;
-  write(root / "aircraft/dm/dm.xml",
-        aircraft("      <input var=\"alpha\" property=\"aero/alpha-deg\" unit=\"FT\"/>\n"));
+  write_file(root / "aircraft/dm/dm.xml",
+             aircraft("      <input var=\"alpha\" property=\"aero/alpha-deg\" unit=\"FT\"/>\n"));
   r = run_command(sortie_exe().string() + " run --root=" + root.string() + " --aircraft=dm", root);
   EXPECT_NE(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find(

@@ -12,11 +12,7 @@ namespace fs = std::filesystem;
 using sortie::test::make_temp_dir;
 using sortie::test::run_command;
 using sortie::test::sortie_exe;
-
-void write(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
+using sortie::test::write_file;
 
 std::string aircraft(const std::string& fcs) {
   return "<?xml version=\"1.0\"?>\n<fdm_config name=\"bad\">\n"
@@ -34,8 +30,8 @@ struct Result {
 
 Result run(const std::string& aircraft_xml, const std::string& system_file = "") {
   const fs::path root = make_temp_dir("fcsbad");
-  write(root / "aircraft/bad/bad.xml", aircraft_xml);
-  if (!system_file.empty()) write(root / "aircraft/bad/Systems/extra.xml", system_file);
+  write_file(root / "aircraft/bad/bad.xml", aircraft_xml);
+  if (!system_file.empty()) write_file(root / "aircraft/bad/Systems/extra.xml", system_file);
   const auto r = run_command(
       sortie_exe().string() + " run --root=" + root.string() + " --aircraft=bad --end-time=0.1",
       root);

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <random>
 
@@ -25,6 +26,13 @@ std::filesystem::path source_dir() { return SORTIE_SOURCE_DIR; }
 std::filesystem::path sortie_exe() {
   if (const char* e = std::getenv("SORTIE_EXE"); e && *e) return e;
   return std::filesystem::path(SORTIE_BINARY_DIR) / "cli" / "sortie";
+}
+
+void write_file(const std::filesystem::path& file, const std::string& text) {
+  if (file.has_parent_path()) std::filesystem::create_directories(file.parent_path());
+  std::ofstream out(file);
+  out << text;
+  if (!out) ADD_FAILURE() << "cannot write " << file;
 }
 
 std::filesystem::path make_temp_dir(const std::string& tag) {

@@ -15,6 +15,8 @@ std::filesystem::path source_dir();
 std::filesystem::path sortie_exe();
 // A fresh empty directory under the system temp dir, unique per call.
 std::filesystem::path make_temp_dir(const std::string& tag);
+// Writes `text` to `file`, creating its directories.
+void write_file(const std::filesystem::path& file, const std::string& text);
 
 struct CommandResult {
   int exit_code = -1;
