@@ -36,16 +36,22 @@
       * Drag: parabolic polar CD0 + k CL^2. First estimate, fitted by hand to the figures with
         the published propeller efficiency (0.826) and 95.3 hp: CD0 0.0241, k 0.0473 (e =
         0.765). Re-tuned with the model's own trims (engines, governors and propellers
-        settled; tests/acceptance/test_bundled_p2006t_performance.cpp) at 98.5 hp: CD0 0.0260,
-        k 0.050 (e = 0.72, which includes the nacelles' and trim's lift-dependent drag).
-        Method: CD0 moves every high-speed figure alike, so it was set by the three
-        (max speed 154 kt at full power: 153.0 kt; cruise at 75% and 7000 ft: 144.4 kt,
-        published 145; at 65% and 9000 ft: 138.2 kt, published 135); k then by the climbs,
-        taken at maximum continuous power (5500 rpm, the power a climb to altitude may hold):
-        all engines 1210 ft/min and one engine out 350 ft/min. Measured figures are in the
-        test file. The published service ceiling (12,800 ft, 100 ft/min) cannot be met with
-        the other figures by a normally aspirated engine: with a lapse in power of the
-        density's order, the measured best climb there is about 550 ft/min.
+        settled; tests/acceptance/test_bundled_p2006t_performance.cpp) at the published
+        95.3 hp: CD0 0.0255, k 0.047 (e = 0.77, which includes the nacelles' and trim's
+        lift-dependent drag). Method: CD0 moves every high-speed figure alike, so it was set by
+        the three (max speed 154 kt at full power: 152 kt; cruise at 75% and 7000 ft: 143.5 kt,
+        published 145; at 65% and 9000 ft: 137 kt, published 135); k then by the one-engine
+        climb at maximum continuous power (5500 rpm, the power a climb to altitude may hold):
+        356 ft/min, published 350. The all-engine climb (1375 ft/min, published 1210) and the
+        service ceiling (about 20,000 ft: 493 ft/min at 13,440 ft, published 12,800 ft) are not
+        met, and no defensible model meets them with the other figures (the last two tests of
+        tests/acceptance/test_bundled_p2006t_performance.cpp, campaigns/p2006t_feasibility.py):
+        the gap between the two climbs is at least one engine's thrust power over the weight
+        (948 ft/min measured, at most 938 allowed within 5%) plus the one-engine-out drag (the
+        model's 67 ft/min at 70 kt: rudder, sideslip, aileron); and a service ceiling below
+        13,440 ft needs the full-throttle power there under 45% of sea level's, where this
+        engine (JSBSim's piston model) keeps 58% and any normally aspirated one about 60%
+        (density ratio 0.66).
         Gear down adds 0.015; flaps 0.06 at 35 deg; sideslip 0.2 beta^2 (one engine out).
         The knobs are properties (aero/p2006t/CD0, k, Cm0 in Systems/p2006t_fcs.xml).
       * Lateral-directional: the published vertical tail (1.01 m^2 at 1.04 m) has a volume
