@@ -3,13 +3,21 @@
 // Figures from the source material: max speed 154 kt at sea level; cruise 145 kt at 75% power
 // and 7000 ft, 135 kt at 65% and 9000 ft; stall 47 kt flaps down; max climb 1210 ft/min at
 // sea level, 350 ft/min with one engine out; service ceiling 12,800 ft (100 ft/min).
-// Power is 98.5 hp per engine (Rotax 912 S take-off rating, 73.5 kW; the source material's 95.3 hp
-// is kept in aircraft/p2006t/Rotax_912S3.xml). All at MTOW (the default loading, CG 18.7% MAC).
+// Power is the published 95.3 hp per engine (aircraft/p2006t/Rotax_912S3.xml). All at MTOW (the
+// default loading, CG 18.7% MAC).
+// Five figures are met. The all-engine climb and the service ceiling are not, and the last two
+// tests show from the model's engines and propellers that no drag polar meets them with the others
+// (ClimbFiguresNeedLessThanOneEnginesThrustPower, CeilingNeedsAPowerLapseNoPistonEngineHas).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/support/reference.h"
 
@@ -18,10 +26,10 @@ namespace {
 using namespace sortie::test;
 
 constexpr double kKt = 1.6878098571;  // ft/s per kt
-constexpr double kMaxHp = 98.5;
+constexpr double kMaxHp = 95.3;       // the model's maxhp (aircraft/p2006t/Rotax_912S3.xml)
 // "Sea level" is 100 ft above the sea-level field: at 0 ft the tail skid and the wing tips
 // (always-active structure contacts) are in the ground. The density is 0.3% lower.
-constexpr double kSeaLevelFt = 100.0;  // the model's maxhp (aircraft/p2006t/Rotax_912S3.xml)
+constexpr double kSeaLevelFt = 100.0;
 
 struct Trim {
   bool converged = false;
@@ -85,6 +93,83 @@ bool climbs(double roc_fpm, double alt_ft, const std::string& extra) {
   return false;
 }
 
+// A steady climb at full power with the flight path free (aircraft/p2006t/trim-full-power.xml):
+// the climb rate is read, not searched for.
+struct FullPower {
+  bool converged = false;
+  double vt_fps = NAN, gamma = NAN, thrust_lbs = NAN, weight_lbs = NAN, sigma = NAN;
+  double roc_fpm() const { return vt_fps * std::sin(gamma) * 60.0; }
+  // One engine's thrust power over the weight, as a climb rate [ft/min].
+  double thrust_power_fpm() const { return thrust_lbs * vt_fps / weight_lbs * 60.0; }
+};
+
+// Full power (both throttles at the stop, or the right engine stopped and feathered), gear up,
+// propellers governed at `advance` (0.8: 2270 rpm, engines at 5516 rpm, maximum continuous;
+// 1: 5800 rpm, take-off), over `sweep` (sortie trim --sweep=NAME=START:STOP:STEP ..., the last
+// fastest). Per point: the sweep values, the flight-path angle, the left engine's thrust, the
+// weight and the density ratio.
+std::vector<std::pair<std::vector<double>, FullPower>> full_power(double alt_ft, double advance,
+                                                                  bool oei,
+                                                                  const std::string& sweep) {
+  const auto csv = make_temp_dir("p2006t_full_power") / "sweep.csv";
+  std::ostringstream c;
+  c.precision(10);
+  c << sortie_exe().string() << " trim --root=" << source_dir().string()
+    << " --aircraft=p2006t --initfile=cruise_init --mode=full --altitude=" << alt_ft
+    << " --spec=aircraft/p2006t/trim-full-power.xml --target=flight-path/gamma-rad=0:1e9"
+    << " --target=propulsion/engine/thrust-lbs=0:1e9 --target=inertia/weight-lbs=0:1e9"
+    << " --target=atmosphere/sigma=0:1e9 " << gear_up()
+    << " --property=fcs/advance-cmd-norm=" << advance
+    << " --property=fcs/advance-cmd-norm[1]=" << advance
+    << " --property=fcs/mixture-cmd-norm=1 --property=fcs/mixture-cmd-norm[1]=1"
+    << " --property=fcs/throttle-cmd-norm=1 --property=fcs/throttle-cmd-norm[1]=" << (oei ? 0 : 1)
+    << (oei ? " --property=propulsion/engine[1]/set-running=0 --property=fcs/feather-cmd-norm[1]=1"
+            : "")
+    << " " << sweep << " --sweep-output=" << csv.string();
+  const auto r = run_command(c.str(), source_dir());
+  std::vector<std::pair<std::vector<double>, FullPower>> out;
+  std::ifstream in(csv);
+  std::string line;
+  if (!std::getline(in, line)) {
+    ADD_FAILURE() << c.str() << "\n" << r.output;
+    return out;
+  }
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string n; std::getline(header, n, ',');) names.push_back(n);
+  auto col = [&](const std::string& n) {
+    return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin());
+  };
+  const std::size_t nsweep = col("converged");
+  while (std::getline(in, line)) {
+    std::vector<double> f;
+    std::stringstream row(line);
+    for (std::string x; std::getline(row, x, ',');)
+      f.push_back(x.empty() || x[0] == '"' ? NAN : std::stod(x));
+    if (f.size() < names.size()) continue;
+    FullPower p;
+    p.converged = f[nsweep] == 1.0;
+    p.vt_fps = f[col("vt")];
+    p.gamma = f[col("residual:flight-path/gamma-rad")];
+    p.thrust_lbs = f[col("residual:propulsion/engine/thrust-lbs")];
+    p.weight_lbs = f[col("residual:inertia/weight-lbs")];
+    p.sigma = f[col("residual:atmosphere/sigma")];
+    out.emplace_back(std::vector<double>(f.begin(), f.begin() + nsweep), p);
+  }
+  return out;
+}
+
+// --sweep of the true airspeed over equivalent airspeeds 70 ... 100 kt in 5 kt steps (the climb
+// speeds of climbs() at sea level) at density ratio sigma.
+std::string climb_speeds(double sigma) {
+  std::ostringstream s;
+  s.precision(10);
+  const double f = kKt / std::sqrt(sigma);
+  s << "--sweep=vt=" << 70 * f << ":" << 100.01 * f << ":" << 5 * f;
+  return s.str();
+}
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 TEST(P2006TPerformance, MaxSpeed154ktAtSeaLevel) {
@@ -120,10 +205,10 @@ TEST(P2006TPerformance, Stall47ktFlapsDown) {
   EXPECT_FALSE(trim(0.95 * 47, kSeaLevelFt, 0, landing).converged);
 }
 
-// Known failing: best climb measured 1316 ft/min at maximum continuous power (+8.8%; 1396 at
-// take-off power). With the published propeller (efficiency 0.826) the gap between the two climb
-// figures is one engine's excess power: the model's 955 ft/min against the published 860 (937 at
-// most within 5%), so no drag polar meets both; the one-engine figure is met.
+// Known failing: best climb measured 1375 ft/min at 70 KTAS at maximum continuous power (+13.6%;
+// 1451 at take-off power), with the one-engine figure met (356 ft/min). No drag polar meets both
+// climbs with the published engine and propeller: see
+// ClimbFiguresNeedLessThanOneEnginesThrustPower.
 TEST(P2006TPerformance, DISABLED_MaxClimb1210fpmAtSeaLevel) {
   EXPECT_TRUE(climbs(0.95 * 1210, kSeaLevelFt, ""));
   EXPECT_FALSE(climbs(1.05 * 1210, kSeaLevelFt, ""));
@@ -139,10 +224,133 @@ TEST(P2006TPerformance, SingleEngineClimb350fpm) {
 }
 
 // Service ceiling: the altitude where the best climb is 100 ft/min.
-// Known failing: best climb measured 549 ft/min at 12,800 ft (590 at 12,160, 505 at 13,440):
-// the model's power lapses with the density, and 100 ft/min there is not consistent with the
-// sea-level figures for a normally aspirated engine (see aircraft/p2006t/p2006t.xml, Drag).
+// Known failing: best climb measured 526 ft/min at 12,800 ft (565 at 12,160, 493 at 13,440; 100
+// ft/min at about 20,000 ft), at maximum continuous power. 100 ft/min at 12,800 ft is not
+// consistent with the climb figures for a normally aspirated engine: see
+// CeilingNeedsAPowerLapseNoPistonEngineHas.
 TEST(P2006TPerformance, DISABLED_ServiceCeiling12800ft) {
   EXPECT_TRUE(climbs(100, 0.95 * 12800, ""));
   EXPECT_FALSE(climbs(100, 1.05 * 12800, ""));
+}
+
+// Why the two climb figures cannot both be met, whatever the drag polar. Both are best climbs over
+// the same speeds (70-100 kt) with the same polar; at each speed V the all-engine climb exceeds
+// the one-engine-out climb by one engine's thrust power over the weight, x(V) = T V / W, plus the
+// drag of flying on one engine, d(V) >= 0 (rudder, sideslip, aileron, the feathered propeller).
+// So, with V_oei the best one-engine-out speed,
+//   best(all) - best(one out) >= all(V_oei) - one_out(V_oei) = x(V_oei) + d(V_oei) >= min_V x(V),
+// while within 5% the figures allow at most 1.05 x 1210 - 0.95 x 350 = 938 ft/min. The published
+// engine (95.3 hp) and propeller (efficiency 0.826) give 948 ft/min at maximum continuous power
+// (5516 rpm) and 988 at take-off power (5800 rpm) -- more power only widens the gap -- and the
+// model's one-engine-out drag adds about 70 ft/min. Measured: min x 948 / 988 ft/min.
+TEST(P2006TPerformance, ClimbFiguresNeedLessThanOneEnginesThrustPower) {
+  const double allowed = 1.05 * 1210 - 0.95 * 350;
+  for (double advance : {0.8, 1.0}) {
+    const auto all = full_power(kSeaLevelFt, advance, false, climb_speeds(1.0));
+    const auto out = full_power(kSeaLevelFt, advance, true, climb_speeds(1.0));
+    ASSERT_EQ(all.size(), 7u);
+    ASSERT_EQ(out.size(), 7u);
+    double x_min = kInf;
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      const FullPower &a = all[i].second, &o = out[i].second;
+      ASSERT_TRUE(a.converged && o.converged) << "advance " << advance << " vt " << a.vt_fps;
+      const double x = a.thrust_power_fpm();
+      x_min = std::min(x_min, x);
+      // The live engine gives the same thrust in both cases; the rest is the one-out drag.
+      EXPECT_NEAR(o.thrust_lbs, a.thrust_lbs, 1e-3 * a.thrust_lbs);
+      EXPECT_GE(a.roc_fpm() - o.roc_fpm() - x, 0.0) << "vt " << a.vt_fps;
+    }
+    EXPECT_GT(x_min, allowed) << "advance " << advance;
+  }
+}
+
+// Why the service ceiling cannot be met with the climbs by a normally aspirated engine.
+// At one weight the drag is a function of CL (the polar, trim drag included), so at altitude, at
+// the same equivalent airspeed V_e, the power required is sea level's over sqrt(sigma). With
+// lapse the ratio of an engine's thrust power there to sea level's at the same V_e (its minimum
+// over the climb speeds), x_max the largest sea-level x(V) of the test above and R0 the best
+// sea-level climb, the best climb at altitude h is at least (taken at R0's speed)
+//   R(h) >= R0 / sqrt(sigma) - 2 x_max (1 / sqrt(sigma) - lapse).                        (1)
+// (1) is not exact: a steep climb carries less of the weight on the wing (L = W cos gamma), and
+// the engines' thrust moment changes the trim drag; the model's trims put its error within 2% of
+// R0 (part 3 checks it, kBoundError).
+// 1. With the model's engines: R(13,440 ft), 5% above the 12,800 ft figure, grows with R0, and
+//    the climb figures within 5% with the test above put R0 >= 0.95 x 350 + x_min (and >=
+//    0.95 x 1210); so the ceiling is above 13,440 ft whenever (1) there, less its error, exceeds
+//    100 ft/min. Measured at 5516 rpm: sigma 0.662, lapse 0.584, x_min 948, x_max 953:
+//    R >= 0.98 x 1280.6 x 1.229 - 2 x 953 x (1.229 - 0.584) = 313 ft/min (at 5800 rpm: lapse
+//    0.581, x 988-992, 305 ft/min). From the all-engine figure alone (R0 = 1149.5) the bound is
+//    155 ft/min at 5516 rpm and 99 at 5800.
+// 2. Whatever the engine: a ceiling below 13,440 ft needs R(h) < 100, i.e. with (1) and x <= R0 -
+//    R_oei (above), R0 <= 1270.5, R_oei >= 332.5 (the climb figures within 5%):
+//      lapse < 1/sqrt(sigma) - (R0/sqrt(sigma) - 100) / (2 (R0 - R_oei))
+//            <= 1.229 - (1.229 x 1270.5 - 100) / (2 x 938) = 0.450,
+//    where the model keeps 0.58 (JSBSim's piston model: the air flow follows the density, the
+//    friction does not; ram air, volumetric efficiency, intake impedance and manifold lag leave it
+//    unchanged, campaigns/p2006t_feasibility.py) and any normally aspirated engine about 0.6
+//    (Gagg-Ferrar 1.132 sigma - 0.132 = 0.62). 0.45 would take friction of about 45% of the
+//    indicated power at full throttle (the model's, JSBSim's FMEP: 21%), which would also leave
+//    less than 75% power at 7000 ft for the cruise figure (campaigns/p2006t_feasibility.py).
+// 3. Directly on the model, over drag polars CD0 0.020-0.036, k 0.036-0.076: every polar whose
+//    all-engine climb is at most 1.05 x 1210 still climbs at 100 ft/min or more at 13,440 ft
+//    (measured: at least 123 ft/min at 5516 rpm, 161 at 5800, for all-engine climbs of 1113 and
+//    1190), and each satisfies (1) (its error at most 19 ft/min, 1.5% of R0, at k 0.076).
+TEST(P2006TPerformance, CeilingNeedsAPowerLapseNoPistonEngineHas) {
+  constexpr double kBoundError = 0.02;
+  const double h = 1.05 * 12800;
+  const double sigma_isa = std::pow(1.0 - 6.8756e-6 * h, 4.2559);
+  for (double advance : {0.8, 1.0}) {
+    const auto sl = full_power(kSeaLevelFt, advance, false, climb_speeds(1.0));
+    const auto up = full_power(h, advance, false, climb_speeds(sigma_isa));
+    ASSERT_EQ(sl.size(), 7u);
+    ASSERT_EQ(up.size(), 7u);
+    double lapse = kInf, x_max = 0.0, x_min = kInf;
+    for (std::size_t i = 0; i < sl.size(); ++i) {
+      ASSERT_TRUE(sl[i].second.converged && up[i].second.converged);
+      const double tp0 = sl[i].second.thrust_lbs * sl[i].second.vt_fps;
+      const double tp = up[i].second.thrust_lbs * up[i].second.vt_fps;
+      lapse = std::min(lapse, tp / tp0);
+      x_max = std::max(x_max, sl[i].second.thrust_power_fpm());
+      x_min = std::min(x_min, sl[i].second.thrust_power_fpm());
+    }
+    const double sigma = up[0].second.sigma, rs = 1.0 / std::sqrt(sigma);
+    EXPECT_NEAR(sigma, sigma_isa, 1e-3);
+    // 1.
+    const double r0_min = std::max(0.95 * 1210, 0.95 * 350 + x_min);
+    EXPECT_GT((1 - kBoundError) * r0_min * rs - 2 * x_max * (rs - lapse), 100.0)
+        << "advance " << advance;
+    // 2.
+    const double r0 = 1.05 * 1210, r_oei = 0.95 * 350;
+    const double lapse_needed = rs - (r0 * rs - 100) / (2 * (r0 - r_oei));
+    EXPECT_NEAR(lapse_needed, 0.450, 0.002);
+    EXPECT_GT(lapse, lapse_needed + 0.1) << "advance " << advance;
+    EXPECT_GT(lapse, 0.55) << "advance " << advance;  // and no steeper than a piston engine's
+    EXPECT_LT(lapse, 1.132 * sigma - 0.132) << "advance " << advance;
+    // 3. Sweep values: CD0, k, vt (the fastest).
+    const std::string polars =
+        "--sweep=aero/p2006t/CD0=0.020:0.0361:0.004 --sweep=aero/p2006t/k=0.036:0.0761:0.01 ";
+    const auto psl = full_power(kSeaLevelFt, advance, false, polars + climb_speeds(1.0));
+    const auto pup = full_power(h, advance, false, polars + climb_speeds(sigma_isa));
+    ASSERT_EQ(psl.size(), 25u * 7u);
+    ASSERT_EQ(pup.size(), psl.size());
+    int within = 0;
+    for (std::size_t p = 0; p < psl.size(); p += 7) {
+      double r0_best = -kInf, r_best = -kInf;
+      for (std::size_t i = p; i < p + 7; ++i) {
+        ASSERT_TRUE(psl[i].second.converged && pup[i].second.converged);
+        r0_best = std::max(r0_best, psl[i].second.roc_fpm());
+        r_best = std::max(r_best, pup[i].second.roc_fpm());
+      }
+      const std::string polar = "CD0 " + std::to_string(psl[p].first[0]) + " k " +
+                                std::to_string(psl[p].first[1]) + " advance " +
+                                std::to_string(advance);
+      // (1), within its error: 2% of the sea-level climb.
+      EXPECT_GE(r_best, r0_best * rs - 2 * x_max * (rs - lapse) - kBoundError * r0_best) << polar;
+      if (r0_best <= 1.05 * 1210) {
+        ++within;
+        EXPECT_GE(r_best, 100.0) << polar;
+      }
+    }
+    EXPECT_GT(within, 0) << "advance " << advance << ": no polar brings the climb to 1270 ft/min";
+  }
 }
