@@ -281,8 +281,9 @@ TEST(P2006TPerformance, ClimbFiguresNeedLessThanOneEnginesThrustPower) {
 //    R >= 0.98 x 1280.6 x 1.229 - 2 x 953 x (1.229 - 0.584) = 313 ft/min (at 5800 rpm: lapse
 //    0.581, x 988-992, 305 ft/min). From the all-engine figure alone (R0 = 1149.5) the bound is
 //    155 ft/min at 5516 rpm and 99 at 5800.
-// 2. Whatever the engine: a ceiling below 13,440 ft needs R(h) < 100, i.e. with (1) and x <= R0 -
-//    R_oei (above), R0 <= 1270.5, R_oei >= 332.5 (the climb figures within 5%):
+// 2. Whatever the engine (x nearly the same at all climb speeds, as here: 948-953): a ceiling
+//    below 13,440 ft needs R(h) < 100, i.e. with (1) and x <= R0 - R_oei (above), R0 <= 1270.5,
+//    R_oei >= 332.5 (the climb figures within 5%):
 //      lapse < 1/sqrt(sigma) - (R0/sqrt(sigma) - 100) / (2 (R0 - R_oei))
 //            <= 1.229 - (1.229 x 1270.5 - 100) / (2 x 938) = 0.450,
 //    where the model keeps 0.58 (JSBSim's piston model: the air flow follows the density, the
