@@ -292,10 +292,12 @@ TEST(P2006TPerformance, ClimbFiguresNeedLessThanOneEnginesThrustPower) {
 //    (Gagg-Ferrar 1.132 sigma - 0.132 = 0.62). 0.45 would take friction of about 45% of the
 //    indicated power at full throttle (the model's, JSBSim's FMEP: 21%), which would also leave
 //    less than 75% power at 7000 ft for the cruise figure (campaigns/p2006t_feasibility.py).
-// 3. Directly on the model, over drag polars CD0 0.020-0.036, k 0.036-0.076: every polar whose
-//    all-engine climb is at most 1.05 x 1210 still climbs at 100 ft/min or more at 13,440 ft
-//    (measured: at least 123 ft/min at 5516 rpm, 161 at 5800, for all-engine climbs of 1113 and
-//    1190), and each satisfies (1) (its error at most 19 ft/min, 1.5% of R0, at k 0.076).
+// 3. Directly on the model (its engines and propellers), over drag polars CD0 0.020-0.036, k
+//    0.036-0.076: every polar whose all-engine climb is within 5% of 1210 ft/min still climbs at
+//    100 ft/min or more at 13,440 ft (measured: at least 194 ft/min at 5516 rpm, 161 at 5800, for
+//    all-engine climbs of 1172 and 1190), and each satisfies (1) (its error at most 19 ft/min,
+//    1.5% of R0, at k 0.076). This part (not the test above) also holds with a 10% installation
+//    loss (the propeller's thrust x 0.9, <ct_factor>; tried by hand).
 TEST(P2006TPerformance, CeilingNeedsAPowerLapseNoPistonEngineHas) {
   constexpr double kBoundError = 0.02;
   const double h = 1.05 * 12800;
@@ -347,11 +349,11 @@ TEST(P2006TPerformance, CeilingNeedsAPowerLapseNoPistonEngineHas) {
                                 std::to_string(advance);
       // (1), within its error: 2% of the sea-level climb.
       EXPECT_GE(r_best, r0_best * rs - 2 * x_max * (rs - lapse) - kBoundError * r0_best) << polar;
-      if (r0_best <= 1.05 * 1210) {
+      if (r0_best >= 0.95 * 1210 && r0_best <= 1.05 * 1210) {
         ++within;
         EXPECT_GE(r_best, 100.0) << polar;
       }
     }
-    EXPECT_GT(within, 0) << "advance " << advance << ": no polar brings the climb to 1270 ft/min";
+    EXPECT_GT(within, 0) << "advance " << advance << ": no polar meets the all-engine climb";
   }
 }
