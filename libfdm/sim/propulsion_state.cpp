@@ -34,6 +34,26 @@ void keep_turboprop(const EngineState& keep, EngineState& es) {
   es.hp = keep.hp;
 }
 
+// Settings that JSBSim's ResetToIC leaves alone, read from their properties.
+void keep_settings(const EngineModel& e, const double* v, EngineState& es) {
+  if (e.type == EngineType::kPiston) {
+    const PistonModel& p = e.piston;
+    es.friction_hp = v[p.friction_hp];
+    es.isfc = v[p.bsfc];
+    es.starter_gain = v[p.starter_norm];
+    es.vol_eff = v[p.vol_eff];
+    es.z_airbox = v[p.airbox];
+    es.ram_air_factor = v[p.ram_air];
+    es.cooling_factor = v[p.cooling];
+    es.boost_speed = static_cast<int>(v[p.boost_speed]);
+  } else if (e.type == EngineType::kTurbine) {
+    const TurbineModel& t = e.turbine;
+    es.bleed = v[t.bleed_factor];
+    es.max_n1 = v[t.max_n1_p];
+    es.max_n2 = v[t.max_n2_p];
+  }
+}
+
 // FGEngine::ResetToIC and the engine type's ResetToIC; `keep` carries what JSBSim's reset
 // leaves alone (settings, magnetos, blade pitch, orientation).
 void reset_engine(const EngineModel& e, EngineState& es, const EngineInputs& in, double* v,
@@ -49,20 +69,13 @@ void reset_engine(const EngineModel& e, EngineState& es, const EngineInputs& in,
     turboprop_reset(e, es, in);
   else if (e.type == EngineType::kTurbine)
     turbine_reset(e, es, in, v);
+  // The engine's settings are properties (JSBSim ties them to the engine's members): a value
+  // written before the first evaluation (`--property`, a script's <property>) or before a
+  // reset is the one the engine runs with.
+  keep_settings(e, v, es);
   if (first) return;
   if (e.type == EngineType::kTurboprop) keep_turboprop(keep, es);
   es.magnetos = keep.magnetos;
-  es.friction_hp = keep.friction_hp;
-  es.isfc = keep.isfc;
-  es.starter_gain = keep.starter_gain;
-  es.vol_eff = keep.vol_eff;
-  es.z_airbox = keep.z_airbox;
-  es.ram_air_factor = keep.ram_air_factor;
-  es.cooling_factor = keep.cooling_factor;
-  es.boost_speed = keep.boost_speed;
-  es.bleed = keep.bleed;
-  es.max_n1 = keep.max_n1;
-  es.max_n2 = keep.max_n2;
   if (e.type == EngineType::kTurbine) es.inj_n1_inc = es.inj_n2_inc = es.inj_water_norm = 0.0;
   es.thruster.pitch = keep.thruster.pitch;
   es.thruster.sense = keep.thruster.sense;

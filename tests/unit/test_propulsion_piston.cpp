@@ -134,6 +134,33 @@ TEST(PropulsionPiston, RunningInitialConditionSettlesTheEngine) {
   EXPECT_FALSE(propulsion_init_running(m, s, 3));
 }
 
+// Engine settings are properties: one written before the engine's first evaluation (as
+// `--property` does) or before a reset is the one it runs with (JSBSim ties them to the engine).
+// At full throttle the settled power falls with the volumetric efficiency.
+TEST(PropulsionPiston, SettingsWrittenBeforeTheFirstEvaluationOrAResetHold) {
+  Model m = compile_inline(aircraft());
+  const PropId ve = prop(m, "propulsion/engine/volumetric-efficiency");
+  const PropId hp = prop(m, "propulsion/engine/power-hp");
+  State nominal = make_state(m, Air{}, 1.0 / 120);
+  ASSERT_TRUE(propulsion_init_running(m, nominal, 0));
+  const double ve0 = nominal.v[ve];
+  EXPECT_GT(ve0, 0.5);
+  // Before the first evaluation: the state is created with the written value.
+  State fresh = make_state(m, Air{}, 1.0 / 120);  // the same set-up with the write kept
+  fresh.v[ve] = 0.5 * ve0;
+  fresh.propulsion = PropulsionState{};
+  ensure_propulsion_state(m, fresh);
+  EXPECT_EQ(fresh.v[ve], 0.5 * ve0);
+  ASSERT_TRUE(propulsion_init_running(m, fresh, 0));
+  EXPECT_EQ(fresh.propulsion.engines[0].vol_eff, 0.5 * ve0);
+  EXPECT_LT(fresh.v[hp], 0.9 * nominal.v[hp]);
+  // Before a reset: kept through it.
+  nominal.v[ve] = 0.5 * ve0;
+  reset_propulsion(m, nominal);
+  EXPECT_EQ(nominal.propulsion.engines[0].vol_eff, 0.5 * ve0);
+  EXPECT_EQ(nominal.v[ve], 0.5 * ve0);
+}
+
 void expect_load_error(const std::string& body, const std::string& what) {
   try {
     compile_inline(body);
