@@ -55,7 +55,7 @@ double kinematic_output(const FcsComponent& c, const FcsFrame& f) {
   if (c.scale) in *= det.back();
   double out = v[c.outputs[0].id];
   in = constrain(det.front(), in, det.back());
-  if (f.trim()) return in;
+  if (f.trim() || f.linear()) return in;  // linear: a small step arrives at once
   if (f.hold()) return out;
   double dt0 = c.dt;
   while (dt0 > 0.0 && !equal_to_roundoff(in, out)) {
@@ -125,6 +125,7 @@ std::uint32_t fcs_state_size(FcsKind kind) {
 }
 
 double fcs_delay(const FcsComponent& c, FcsFrame& f, double out) {
+  if (f.linear()) return out;  // the linear model drops the delay (docs/linearize.md)
   double* samples = f.buf + 1;
   const int n = c.delay;
   if (f.trim()) {

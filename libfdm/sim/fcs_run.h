@@ -20,10 +20,16 @@ struct FcsFrame {
   const SystemsModel* sm = nullptr;
   const Model* m = nullptr;   // for the inertial sensors (slots, planet)
   const State* st = nullptr;  // body rates and their derivative (inertial sensors)
+  // Linearization (kHold with SystemsState::linear): the component's continuous states and
+  // their derivatives (fcs_linear.h).
+  bool lin = false;
+  const double* cx = nullptr;
+  double* cxdot = nullptr;
   bool trim() const { return mode == Discrete::kSteady; }
   // Filters, PIDs and sensors at their steady state: trim, unless JSBSim's own trim runs them.
   bool steady() const { return trim() && !(st && st->systems.trim_steps); }
   bool hold() const { return mode == Discrete::kHold; }
+  bool linear() const { return lin; }
 };
 
 // Doubles of fixed run state a component of this kind keeps (before its delay buffer).

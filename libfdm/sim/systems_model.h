@@ -97,6 +97,9 @@ struct FcsComponent {
   int delay = 0;
   std::uint32_t xs = 0;  // offset of this component's run state in SystemsState::x
   std::uint32_t nx = 0;  // its size (fcs_state_size of kind), set with xs
+  // Its continuous-time states for linearization (fcs_linear.h): offset in SystemsState::cx
+  // and count (fcs_continuous_size), set by init_systems.
+  std::uint32_t cxs = 0, ncx = 0;
 
   // Parameters; which ones are used depends on kind.
   double bias = 0.0;
@@ -166,7 +169,8 @@ struct SystemsModel {
   std::vector<FcsComponent> components;  // all channels' components, in execution order
   std::vector<FcsChannel> channels;
   std::vector<EngineControls> engines;
-  std::uint32_t state_size = 0;  // doubles in SystemsState::x
+  std::uint32_t state_size = 0;       // doubles in SystemsState::x
+  std::uint32_t continuous_size = 0;  // doubles in SystemsState::cx
   std::uint32_t sensor_count = 0;
   PropId channel_dt = kNoProp;
   std::vector<PropId> reset_props;  // FGFCS::InitModel zeroes these (commands, positions)
@@ -183,6 +187,10 @@ struct SystemsState {
   // Set by JSBSim's classic trim: under its trim status filters, PIDs and sensors still step
   // once per FGFDMExec::Run (only actuators, kinematics and delays treat trim specially).
   bool trim_steps = false;
+  // Linearization (fcs_linear.h): in a kHold evaluation with `linear` set, the stateful
+  // components run their continuous-time form, outputs from the states cx, derivatives to cxdot.
+  bool linear = false;
+  std::vector<double> cx, cxdot;  // see FcsComponent::cxs
 };
 
 }  // namespace sortie

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <string>
 
+#include "libfdm/sim/fcs_linear.h"
 #include "libfdm/sim/fcs_run.h"
 #include "libfdm/sim/stages.h"
 
@@ -89,7 +90,11 @@ void run_one(const FcsComponent& c, State& s, Discrete mode, FcsFrame& f) {
   f.x = scratch;
   RngStream rng_copy = *f.rng;
   f.rng = &rng_copy;
-  run_component(c, f);
+  if (!ss.linear) return run_component(c, f);
+  f.lin = true;
+  f.cx = ss.cx.data() + c.cxs;
+  f.cxdot = ss.cxdot.data() + c.cxs;
+  run_component_linear(c, f);
 }
 
 }  // namespace
@@ -100,6 +105,8 @@ void run_systems(const Model& m, State& s, Discrete mode) {
   double* v = s.v.data();
   const double dt = s.integration_suspended ? 0.0 : s.dt;
   const bool trim = mode == Discrete::kSteady;
+  // The continuous-time form (linearization) runs every channel: execrate is a sampling rate.
+  const bool every = trim || (mode == Discrete::kHold && ss.linear);
   engine_positions(sm, v);
   if (ss.keyed_run != s.stream_run && mode != Discrete::kHold) rekey_run(sm, s);
   double* const x0 = ss.x.data();
@@ -117,7 +124,7 @@ void run_systems(const Model& m, State& s, Discrete mode) {
       if (count >= ch.rate) count = 0;
       ++count;
     }
-    if (!trim && count < ch.rate) continue;
+    if (!every && count < ch.rate) continue;
     if (sm.channel_dt != kNoProp) v[sm.channel_dt] = dt * ch.rate;
     const FcsComponent* c = sm.components.data() + ch.first;
     const FcsComponent* const end = c + ch.count;
@@ -142,8 +149,11 @@ void run_systems(const Model& m, State& s, Discrete mode) {
 void init_systems(Model& m, State& s) {
   find_engine_controls(m);
   SystemsModel& sm = m.systems;
-  std::uint32_t size = 0;
+  std::uint32_t size = 0, continuous = 0;
   for (auto& c : sm.components) {
+    c.cxs = continuous;
+    c.ncx = fcs_continuous_size(c);
+    continuous += c.ncx;
     c.dt = s.dt * c.rate;
     if (c.delay_is_time && c.delay_time > 0.0)
       c.delay = c.dt > 0.0 ? static_cast<int>(static_cast<unsigned>(c.delay_time / c.dt)) : 0;
@@ -155,6 +165,7 @@ void init_systems(Model& m, State& s) {
     size += c.nx + (c.delay > 0 ? 1 + static_cast<std::uint32_t>(c.delay) : 0);
   }
   sm.state_size = size;
+  sm.continuous_size = continuous;
   SystemsState& ss = s.systems;
   ss.x.assign(size, 0.0);
   ss.exec_count.assign(sm.channels.size(), 0);
