@@ -147,9 +147,20 @@ void sce_rows(std::ostream& o, const Eigen::MatrixXd& M, const char* end) {
 
 }  // namespace
 
-void write_sce(const StateSpace& ss, const std::filesystem::path& file) {
+void write_sce(const StateSpace& ss, const std::filesystem::path& file, bool names) {
   std::ofstream o(file);
   if (!o) throw std::runtime_error("cannot write " + file.string());
+  auto list = [&](const char* what, const std::vector<std::string>& n,
+                  const std::vector<std::string>& u) {
+    for (std::size_t i = 0; i < n.size(); ++i)
+      o << "// " << what << "(" << i + 1 << ") " << n[i]
+        << (i < u.size() && !u[i].empty() ? " [" + u[i] + "]" : "") << "\n";
+  };
+  if (names) {
+    list("x", ss.states, ss.state_units);
+    list("u", ss.inputs, ss.input_units);
+    list("y", ss.outputs, ss.output_units);
+  }
   o << ss.name << ".x0=..\n";
   sce_rows(o, ss.x0, "];\n");
   o << ss.name << ".u0=..\n";

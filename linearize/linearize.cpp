@@ -6,6 +6,7 @@
 
 #include "libfdm/model/geodesy.h"
 #include "libfdm/sim/dynamics.h"
+#include "libfdm/sim/fcs_linear.h"
 #include "libfdm/sim/frames.h"
 #include "libfdm/sim/propulsion_run.h"
 
@@ -87,11 +88,11 @@ void set_flight(const Model& m, const std::array<double, kFlightCount>& f, State
   s.x.w_bi = Vector3d(f[kP], f[kQ], f[kR]) + Ti2b * omega;
 }
 
-constexpr int kPropertyState = -1, kRpmState = -2;
+constexpr int kPropertyState = -1, kRpmState = -2, kFcsState = -3;
 
 struct Layout {
   std::vector<int> flight;         // per state: flight index, kPropertyState or kRpmState
-  std::vector<std::size_t> index;  // per state: into prop/rate, or the engine number
+  std::vector<std::size_t> index;  // per state: into prop/rate, the engine number, or into cx
   std::vector<PropId> prop, rate;  // property states
   std::vector<PropId> inputs, outputs;
   std::vector<std::vector<PropId>> followers;  // per input: properties moved by the same step
@@ -140,6 +141,8 @@ void eval_point(const Model& m, const State& base, const Layout& L, const Eigen:
       f[L.flight[i]] = xi;
     else if (L.flight[i] == kPropertyState)
       s.v[L.prop[L.index[i]]] = xi;
+    else if (L.flight[i] == kFcsState)
+      s.systems.cx[L.index[i]] = xi;
     else
       s.propulsion.engines[L.index[i]].thruster.rpm = xi;
   }
@@ -155,10 +158,10 @@ void eval_point(const Model& m, const State& base, const Layout& L, const Eigen:
   const auto r = flight_rates(m, s);
   xd.resize(static_cast<long>(L.flight.size()));
   for (std::size_t i = 0; i < L.flight.size(); ++i)
-    xd[static_cast<long>(i)] = L.flight[i] >= 0 ? r[L.flight[i]]
-                               : L.flight[i] == kPropertyState
-                                   ? s.v[L.rate[L.index[i]]]
-                                   : propeller_rpm_rate(m, s, L.index[i]);
+    xd[static_cast<long>(i)] = L.flight[i] >= 0                ? r[L.flight[i]]
+                               : L.flight[i] == kPropertyState ? s.v[L.rate[L.index[i]]]
+                               : L.flight[i] == kFcsState      ? s.systems.cxdot[L.index[i]]
+                                                          : propeller_rpm_rate(m, s, L.index[i]);
   if (L.outputs.empty()) {
     y = x;
   } else {
@@ -200,9 +203,96 @@ std::vector<PropId> throttle_followers(const Model& m, const std::string& n) {
   return out;
 }
 
+// States xi and inputs ui of ss (outputs: the same states when y = x, else all).
+StateSpace pick(const StateSpace& ss, const std::vector<long>& xi, const std::vector<long>& ui) {
+  const bool y_is_x = ss.outputs == ss.states;
+  StateSpace out;
+  out.name = ss.name;
+  for (long i : xi)
+    out.states.push_back(ss.states[static_cast<std::size_t>(i)]),
+        out.state_units.push_back(ss.state_units[static_cast<std::size_t>(i)]);
+  for (long i : ui)
+    out.inputs.push_back(ss.inputs[static_cast<std::size_t>(i)]),
+        out.input_units.push_back(ss.input_units[static_cast<std::size_t>(i)]);
+  std::vector<long> yi;
+  if (y_is_x) {
+    yi = xi;
+    out.outputs = out.states;
+    out.output_units = out.state_units;
+  } else {
+    for (long i = 0; i < static_cast<long>(ss.outputs.size()); ++i) yi.push_back(i);
+    out.outputs = ss.outputs;
+    out.output_units = ss.output_units;
+  }
+  const long nx = static_cast<long>(xi.size()), nu = static_cast<long>(ui.size()),
+             ny = static_cast<long>(yi.size());
+  out.A.resize(nx, nx);
+  out.B.resize(nx, nu);
+  out.C.resize(ny, nx);
+  out.D.resize(ny, nu);
+  out.x0.resize(nx);
+  out.u0.resize(nu);
+  out.y0.resize(ny);
+  for (long r = 0; r < nx; ++r) {
+    out.x0[r] = ss.x0[xi[r]];
+    for (long c = 0; c < nx; ++c) out.A(r, c) = ss.A(xi[r], xi[c]);
+    for (long c = 0; c < nu; ++c) out.B(r, c) = ss.B(xi[r], ui[c]);
+  }
+  for (long c = 0; c < nu; ++c) out.u0[c] = ss.u0[ui[c]];
+  for (long r = 0; r < ny; ++r) {
+    out.y0[r] = ss.y0[yi[r]];
+    for (long c = 0; c < nx; ++c) out.C(r, c) = ss.C(yi[r], xi[c]);
+    for (long c = 0; c < nu; ++c) out.D(r, c) = ss.D(yi[r], ui[c]);
+  }
+  return out;
+}
+
+StateSpace subset_of(const StateSpace& ss, const std::vector<bool>& keep) {
+  std::vector<long> xi, ui;
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    if (keep[i]) xi.push_back(static_cast<long>(i));
+  for (long i = 0; i < ss.B.cols(); ++i) ui.push_back(i);
+  return pick(ss, xi, ui);
+}
+
+// The FCS states that act on a non-FCS state (or an explicit output), or that an input moves,
+// directly or through other FCS states; the others leave A's flight part and every response
+// to the inputs unchanged (exact zeros: a switched-off path is a constant).
+StateSpace without_inert_fcs_states(const StateSpace& ss, const std::vector<int>& kind,
+                                    bool explicit_outputs) {
+  const long n = ss.A.rows();
+  std::vector<bool> fcs(static_cast<std::size_t>(n)), driven(fcs.size()), drives(fcs.size());
+  for (long i = 0; i < n; ++i)
+    fcs[static_cast<std::size_t>(i)] = kind[static_cast<std::size_t>(i)] == kFcsState;
+  for (long k = 0; k < n; ++k) {
+    const auto ku = static_cast<std::size_t>(k);
+    if (!fcs[ku]) continue;
+    driven[ku] = ss.B.row(k).cwiseAbs().maxCoeff() > 0.0;
+    for (long i = 0; i < n; ++i)
+      if (!fcs[static_cast<std::size_t>(i)] && i != k && ss.A(i, k) != 0.0) drives[ku] = true;
+    if (explicit_outputs && ss.C.col(k).cwiseAbs().maxCoeff() > 0.0) drives[ku] = true;
+  }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (long k = 0; k < n; ++k)
+      for (long j = 0; j < n; ++j) {
+        const auto ku = static_cast<std::size_t>(k), ju = static_cast<std::size_t>(j);
+        if (!fcs[ku] || !fcs[ju] || j == k) continue;
+        if (ss.A(k, j) != 0.0 && driven[ju] && !driven[ku]) driven[ku] = changed = true;
+        if (ss.A(j, k) != 0.0 && drives[ju] && !drives[ku]) drives[ku] = changed = true;
+      }
+  }
+  std::vector<bool> keep(fcs.size());
+  for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = !fcs[i] || driven[i] || drives[i];
+  return subset_of(ss, keep);
+}
+
 }  // namespace
 
-StateSpace linearize(const Model& m, const State& point, const Selection& sel) {
+StateSpace linearize(const Model& m, const State& trimmed, const Selection& sel) {
+  // With FCS states, every evaluation runs the components' continuous-time form from cx.
+  State point = trimmed;
+  if (sel.fcs_states) fcs_enter_linear(m, point);
   StateSpace ss;
   ss.name = m.name;
   Layout L;
@@ -235,6 +325,13 @@ StateSpace linearize(const Model& m, const State& point, const Selection& sel) {
     ss.states.push_back(value);
     ss.state_units.push_back("");
   }
+  if (sel.fcs_states)
+    for (const FcsContinuousState& fs : fcs_continuous_states(m, point)) {
+      L.flight.push_back(kFcsState);
+      L.index.push_back(fs.index);
+      ss.states.push_back(fs.name);
+      ss.state_units.push_back(fs.unit);
+    }
   for (const auto& n : sel.inputs) {
     L.inputs.push_back(require(m, n));
     L.followers.push_back(sel.throttle_all_engines ? throttle_followers(m, n)
@@ -257,10 +354,10 @@ StateSpace linearize(const Model& m, const State& point, const Selection& sel) {
   ss.x0.resize(nx);
   for (long i = 0; i < nx; ++i) {
     const std::size_t iu = static_cast<std::size_t>(i);
-    ss.x0[i] = L.flight[iu] >= 0 ? f0[L.flight[iu]]
-               : L.flight[iu] == kPropertyState
-                   ? point.v[L.prop[L.index[iu]]]
-                   : point.propulsion.engines[L.index[iu]].thruster.rpm;
+    ss.x0[i] = L.flight[iu] >= 0                ? f0[L.flight[iu]]
+               : L.flight[iu] == kPropertyState ? point.v[L.prop[L.index[iu]]]
+               : L.flight[iu] == kFcsState      ? point.systems.cx[L.index[iu]]
+                                           : point.propulsion.engines[L.index[iu]].thruster.rpm;
   }
   ss.u0.resize(nu);
   for (long i = 0; i < nu; ++i) ss.u0[i] = point.v[L.inputs[static_cast<std::size_t>(i)]];
@@ -307,7 +404,8 @@ StateSpace linearize(const Model& m, const State& point, const Selection& sel) {
     ss.B.col(j) = b;
     ss.D.col(j) = d;
   }
-  return ss;
+  if (!sel.fcs_states || sel.fcs_all_states) return ss;
+  return without_inert_fcs_states(ss, L.flight, !sel.outputs.empty());
 }
 
 StateSpace subset(const StateSpace& ss, const std::vector<std::string>& states,
@@ -319,46 +417,7 @@ StateSpace subset(const StateSpace& ss, const std::vector<std::string>& states,
   for (std::size_t i = 0; i < ss.inputs.size(); ++i)
     for (const auto& n : inputs)
       if (ss.inputs[i] == n) ui.push_back(static_cast<long>(i));
-  const bool y_is_x = ss.outputs == ss.states;
-  StateSpace out;
-  out.name = ss.name;
-  for (long i : xi)
-    out.states.push_back(ss.states[static_cast<std::size_t>(i)]),
-        out.state_units.push_back(ss.state_units[static_cast<std::size_t>(i)]);
-  for (long i : ui)
-    out.inputs.push_back(ss.inputs[static_cast<std::size_t>(i)]),
-        out.input_units.push_back(ss.input_units[static_cast<std::size_t>(i)]);
-  std::vector<long> yi;
-  if (y_is_x) {
-    yi = xi;
-    out.outputs = out.states;
-    out.output_units = out.state_units;
-  } else {
-    for (long i = 0; i < static_cast<long>(ss.outputs.size()); ++i) yi.push_back(i);
-    out.outputs = ss.outputs;
-    out.output_units = ss.output_units;
-  }
-  const long nx = static_cast<long>(xi.size()), nu = static_cast<long>(ui.size()),
-             ny = static_cast<long>(yi.size());
-  out.A.resize(nx, nx);
-  out.B.resize(nx, nu);
-  out.C.resize(ny, nx);
-  out.D.resize(ny, nu);
-  out.x0.resize(nx);
-  out.u0.resize(nu);
-  out.y0.resize(ny);
-  for (long r = 0; r < nx; ++r) {
-    out.x0[r] = ss.x0[xi[r]];
-    for (long c = 0; c < nx; ++c) out.A(r, c) = ss.A(xi[r], xi[c]);
-    for (long c = 0; c < nu; ++c) out.B(r, c) = ss.B(xi[r], ui[c]);
-  }
-  for (long c = 0; c < nu; ++c) out.u0[c] = ss.u0[ui[c]];
-  for (long r = 0; r < ny; ++r) {
-    out.y0[r] = ss.y0[yi[r]];
-    for (long c = 0; c < nx; ++c) out.C(r, c) = ss.C(yi[r], xi[c]);
-    for (long c = 0; c < nu; ++c) out.D(r, c) = ss.D(yi[r], ui[c]);
-  }
-  return out;
+  return pick(ss, xi, ui);
 }
 
 StateSpace longitudinal(const StateSpace& ss) {

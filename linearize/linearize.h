@@ -33,6 +33,18 @@ struct Selection {
   // at a bounded rate, so their small-signal response is immediate); false holds them, and a
   // turbine's throttle then moves nothing.
   bool settle_spools = true;
+  // The FCS components' dynamics as states (docs/linearize.md, "Flight control system"): every
+  // lag, washout, lead-lag, second-order filter, integral (pid, integrator), lagged actuator and
+  // lagged sensor of a channel that runs at the point, in their continuous-time form, after the
+  // states above; each named by its component's property (":x2" for a second-order filter's
+  // second state, ":integral" for a PID's). false: JSBSim's state set, the components run as one
+  // frame of their difference equations from the point (so B depends on dt).
+  bool fcs_states = true;
+  // Of those, only the states that act on the flight (and property) states or the selected
+  // outputs, or that the inputs drive (through other FCS states too): a component that neither
+  // moves nor is moved by anything at the point (an autopilot's integrator with its loop
+  // switched off) is left out. true: every one.
+  bool fcs_all_states = false;
   // States the model carries as properties, with the property holding their rate.
   std::vector<std::pair<std::string, std::string>> property_states;
   std::vector<std::string> inputs = {"fcs/throttle-cmd-norm", "fcs/aileron-cmd-norm",
@@ -94,7 +106,8 @@ void write_mat(const StateSpace& ss, const std::vector<Mode>& modes,
 void write_h5(const StateSpace& ss, const std::vector<Mode>& modes,
               const std::filesystem::path& file,
               const std::vector<std::pair<std::string, std::string>>& attributes = {});
-// JSBSim's <aircraft>_lin.sce (Scicoslab syslin), in JSBSim's layout.
-void write_sce(const StateSpace& ss, const std::filesystem::path& file);
+// JSBSim's <aircraft>_lin.sce (Scicoslab syslin), in JSBSim's layout; `names` adds Scilab
+// comment lines first naming each state, input and output with its unit (JSBSim's has none).
+void write_sce(const StateSpace& ss, const std::filesystem::path& file, bool names = false);
 
 }  // namespace sortie::lin

@@ -8,6 +8,15 @@ namespace sortie::lin {
 
 namespace {
 
+// The flight states and propeller RPMs; any other state is the model's own (FCS, property).
+bool is_flight(const std::string& s) {
+  static const char* kNames[] = {"Vt",  "Alpha", "Theta", "Q",        "Beta",      "Phi", "P",
+                                 "Psi", "R",     "Rpm0",  "Latitude", "Longitude", "Alt"};
+  for (const char* n : kNames)
+    if (s == n) return true;
+  return s.size() == 4 && s.compare(0, 3, "Rpm") == 0;
+}
+
 bool is_lateral(const std::string& s) {
   return s == "Beta" || s == "Phi" || s == "P" || s == "R" || s == "Psi";
 }
@@ -56,7 +65,8 @@ std::vector<Mode> modes(const StateSpace& ss) {
   }
   // Name: oscillatory longitudinal pairs by frequency (short period above phugoid), the
   // lateral pair dutch roll; real lateral roots by speed (roll subsidence fastest, spiral
-  // slowest); roots at zero by the state they move.
+  // slowest); roots at zero by the state they move, and roots that live in an FCS or property
+  // state (an actuator's lag, a filter) by that state, so they do not take a flight mode's name.
   std::vector<Item*> lon_osc, lat_real;
   for (auto& it : items) {
     const bool osc = it.m.eigenvalue.imag() > 1e-9;
@@ -64,6 +74,8 @@ std::vector<Mode> modes(const StateSpace& ss) {
     const bool lat = it.lat_share > 0.5;
     if (zero)
       it.m.name = "neutral (" + it.dominant + ")";
+    else if (!is_flight(it.dominant))
+      it.m.name = (osc ? "oscillation (" : "real (") + it.dominant + ")";
     else if (osc && lat)
       it.m.name = "dutch roll";
     else if (osc)

@@ -73,6 +73,14 @@ Sce read_sce(const fs::path& file) {
 }
 
 // The script's trimmed 737 (JSBSim's classic turn trim, as do_simple_trim = 5).
+// JSBSim's state set: linearize() without the FCS states it carries by default (the 737's
+// stateful FCS components would add rows JSBSim's 737_lin.sce does not have).
+lin::Selection jsbsim_states() {
+  lin::Selection sel;
+  sel.fcs_states = false;
+  return sel;
+}
+
 struct Trimmed {
   Simulation sim;
   State state;
@@ -166,7 +174,7 @@ TEST(LinearizeJsbsimParity, B737SteadyTurnDoLinearization) {
 // perturbation holds. Its element differences are printed, not asserted (see the top).
 TEST(LinearizeJsbsimParity, B737SteadyTurnCentralDifferencesVsJsbsim) {
   Trimmed t = trimmed_737();
-  const lin::StateSpace ours = lin::linearize(t.sim.model(), t.state, lin::Selection{});
+  const lin::StateSpace ours = lin::linearize(t.sim.model(), t.state, jsbsim_states());
   const Sce jsb = read_sce(kJsbsimSce);
   const Mismatch a = compare("A", jsb.A, ours.A, 0.02);
   const Mismatch b = compare("B", jsb.B, ours.B, 0.02);
@@ -199,7 +207,7 @@ TEST(LinearizeJsbsimParity, B737SteadyTurnCentralDifferencesVsJsbsim) {
 TEST(LinearizeJsbsimParity, B737ThrottleColumn) {
   Trimmed t = trimmed_737();
   const Model& m = t.sim.model();
-  const lin::StateSpace ours = lin::linearize(m, t.state, lin::Selection{});
+  const lin::StateSpace ours = lin::linearize(m, t.state, jsbsim_states());
   const Sce jsb = read_sce(kJsbsimSce);
   ASSERT_EQ(ours.inputs[0], "fcs/throttle-cmd-norm");
   const Eigen::VectorXd bj = jsb.B.col(0), bo = ours.B.col(0);
@@ -211,7 +219,7 @@ TEST(LinearizeJsbsimParity, B737ThrottleColumn) {
     EXPECT_GT(bo[i] * bj[i], 0.0) << "row " << i + 1;
     EXPECT_NEAR(bo[i], bj[i], 0.05 * std::abs(bj[i])) << "row " << i + 1;
   }
-  lin::Selection held;
+  lin::Selection held = jsbsim_states();
   held.settle_spools = false;
   EXPECT_EQ(lin::linearize(m, t.state, held).B.col(0).cwiseAbs().maxCoeff(), 0.0);
 }

@@ -9,18 +9,20 @@
 // a command change reaches stages 2-4 of its first step only (integrate_rk4, propagate.cpp).
 //  - the Stevens & Lewis F-16 (502 ft/s, sea level, xcg 0.30);
 //  - the JSBSim c172x in cruise (100 kt, 4000 ft, full trim, engine running), from
-//    ../shared/reference with three changes made in a temp copy: its elevator actuator's
-//    0.05 rad hysteresis (which swallows a 1 deg doublet whole) and its 60/s lag (a state the
-//    linear model does not carry) are taken out, so the input reaches the surface as the
-//    model's algebra says; and its drag due to sideslip, 0.17 |beta|, is set to zero: |beta|
+//    ../shared/reference with two changes made in a temp copy: its elevator actuator's
+//    0.05 rad hysteresis (which swallows a 1 deg doublet whole and has no linearization: its
+//    small-signal gain is zero) is taken out, its 60/s lag kept (a state of the linear model,
+//    fcs/elevator-actuator); and its drag due to sideslip, 0.17 |beta|, is set to zero: |beta|
 //    has no derivative at the trimmed beta = 0 (one-sided dVt-dot/dBeta -11.6 and +11.4
 //    ft/s^2/rad for beta > 0 and < 0), the doublet excites beta through the propeller's couplings,
 //    and the drag that follows is of one sign for either sign of the input, so it is first order in
 //    the input and no linear model can carry it (ElevatorDoubletC172xCruiseBetaKink shows it); the
 //    1 deg is 1/23 of the command (its elevator scale: +1 -> 23 deg).
+// Also: the c172x's elevator columns do not depend on the time step (C172xElevatorColumnsDt).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -141,8 +143,8 @@ void erase_line_with(std::string& text, const std::string& what) {
 }
 
 // A JSBSim root in a temp dir: the reference engines and systems, and the c172x with the
-// elevator actuator's hysteresis and lag removed, the |beta| drag zeroed unless `beta_kink`,
-// and a cruise initial condition.
+// elevator actuator's hysteresis removed, the |beta| drag zeroed unless `beta_kink`, and a
+// cruise initial condition.
 std::filesystem::path c172x_root(bool beta_kink) {
   namespace fs = std::filesystem;
   const fs::path ref = test::reference_dir() / "jsbsim";
@@ -155,7 +157,7 @@ std::filesystem::path c172x_root(bool beta_kink) {
   const auto actuator = xml.find("<actuator name=\"fcs/elevator-actuator\">");
   EXPECT_NE(actuator, std::string::npos);
   std::string tail = xml.substr(actuator);
-  erase_line_with(tail, "<lag> 60 </lag>");
+  EXPECT_NE(tail.find("<lag> 60 </lag>"), std::string::npos);  // kept: a state
   erase_line_with(tail, "<hysteresis_width> 0.05 </hysteresis_width>");
   if (!beta_kink) {  // aero/coefficient/CDbeta = qbar S |beta| 0.17 -> qbar S 0 0.17
     const std::string mag = "<property>aero/mag-beta-rad</property>";
@@ -177,14 +179,21 @@ std::filesystem::path c172x_root(bool beta_kink) {
   return root;
 }
 
-Compare run_c172x(double deg, bool beta_kink = false) {
+struct C172x {
+  std::filesystem::path root;
+  Simulation sim;
+  State trimmed;
+};
+
+// The c172x of c172x_root at time step `dt`, engine started and trimmed as c172_cruise_8K does.
+C172x trimmed_c172x(bool beta_kink, double dt) {
   RunOptions o;
   o.root = c172x_root(beta_kink);
   o.aircraft = "c172x";
   o.initfile = "cruise";
   o.outputs = false;
   o.end_time = 1e9;
-  o.dt = 1.0 / 120.0;
+  o.dt = dt;
   Simulation sim = Simulation::load(o);
   sim.run_ic();
   const Model& m = sim.model();
@@ -197,21 +206,43 @@ Compare run_c172x(double deg, bool beta_kink = false) {
   while (sim.state().t < 1.0) EXPECT_TRUE(sim.step());
   const trim::SimpleTrim t = trim::simple_trim(sim, 1, 1.0);
   EXPECT_TRUE(t.result.converged) << t.reason;
-  const trim::TrimResult& r = t.result;
+  return {o.root, std::move(sim), t.result.state};
+}
+
+lin::StateSpace c172x_linear(const C172x& c) {
   lin::Selection sel;
   sel.states = {"Vt", "Alpha", "Theta", "Q", "Beta", "Phi", "P", "R", "Alt"};
   sel.inputs = {"fcs/elevator-cmd-norm"};
-  const lin::StateSpace ss = lin::linearize(m, r.state, sel);
+  return lin::linearize(c.sim.model(), c.trimmed, sel);
+}
+
+long index_of(const std::vector<std::string>& v, const std::string& n) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (v[i] == n) return static_cast<long>(i);
+  ADD_FAILURE() << n;
+  return 0;
+}
+
+Compare run_c172x(double deg, bool beta_kink = false) {
+  C172x c = trimmed_c172x(beta_kink, 1.0 / 120.0);
+  const lin::StateSpace ss = c172x_linear(c);
   // JSBSim's propulsion state follows Q: the propeller RPM, a stable lag (-1.55/s here).
   EXPECT_EQ(ss.states[4], "Rpm0");
   EXPECT_LT(ss.A(4, 4), 0.0);
-  const Compare c = doublet_response(sim, r.state, ss, deg / 23.0);
-  std::filesystem::remove_all(o.root);
-  return c;
+  // The elevator actuator's 60/s lag, a state after the flight states.
+  const long act = index_of(ss.states, "fcs/elevator-actuator");
+  EXPECT_EQ(ss.state_units[static_cast<std::size_t>(act)], "rad");
+  EXPECT_NEAR(ss.A(act, act), -60.0, 1e-6);
+  const Compare r = doublet_response(c.sim, c.trimmed, ss, deg / 23.0);
+  std::filesystem::remove_all(c.root);
+  return r;
 }
 
 void expect_pitch_consistent(const Compare& one) {
   const char* names[4] = {"Vt", "Alpha", "Theta", "Q"};
+  for (int i = 0; i < 4; ++i)
+    std::printf("  %-5s peak %.4e worst %.4e (%.2f%%)\n", names[i], one.peak[i], one.err[i],
+                100.0 * one.err[i] / one.peak[i]);
   for (int i = 1; i < 4; ++i) {
     EXPECT_GT(one.peak[i], 0.0) << names[i];
     EXPECT_LT(one.err[i], 0.02 * one.peak[i])
@@ -232,6 +263,38 @@ TEST(LinearizeConsistency, ElevatorDoubletF16) {
 }
 
 TEST(LinearizeConsistency, ElevatorDoubletC172xCruise) { expect_pitch_consistent(run_c172x(1.0)); }
+
+// With the actuator's lag a state, the elevator's columns do not depend on dt: B (the command
+// into the lag, 60/s times the command's scale to the surface) and the lag's column of A (the
+// airframe's response to the surface) at 1/120 s and 1/480 s. Held to 1e-4 of each column's
+// largest element: the two trims differ by their tolerance. Before (the lag held to one frame),
+// B(q-dot) was -1.688 at 1/120 s and -0.938 at 1/240 s, against -8.438 without the lag.
+TEST(LinearizeConsistency, C172xElevatorColumnsDt) {
+  C172x a = trimmed_c172x(false, 1.0 / 120.0), b = trimmed_c172x(false, 1.0 / 480.0);
+  const lin::StateSpace sa = c172x_linear(a), sb = c172x_linear(b);
+  std::filesystem::remove_all(a.root);
+  std::filesystem::remove_all(b.root);
+  ASSERT_EQ(sa.states, sb.states);
+  for (std::size_t i = 0; i < sa.states.size(); ++i) std::printf(" %s", sa.states[i].c_str());
+  std::printf("\n");
+  const long act = index_of(sa.states, "fcs/elevator-actuator"), q = index_of(sa.states, "Q");
+  const Eigen::VectorXd ba = sa.B.col(0), bb = sb.B.col(0);
+  const Eigen::VectorXd aa = sa.A.col(act), ab = sb.A.col(act);
+  std::printf("B(lag) %.6f %.6f, A(q-dot, lag) %.6f %.6f\n", ba[act], bb[act], aa[q], ab[q]);
+  for (long i = 0; i < ba.size(); ++i) {
+    EXPECT_NEAR(ba[i], bb[i], 1e-4 * ba.cwiseAbs().maxCoeff())
+        << sa.states[static_cast<std::size_t>(i)];
+    EXPECT_NEAR(aa[i], ab[i], 1e-4 * aa.cwiseAbs().maxCoeff())
+        << sa.states[static_cast<std::size_t>(i)];
+  }
+  // The command enters through the lag alone: B(lag) = 60/s times the elevator scale's slope
+  // (its range -28..23 deg for a command -1..1, times its gain 0.01745 rad/deg), nothing into
+  // the airframe rows.
+  const double sum = a.trimmed.v[*a.sim.model().props.find("fcs/pitch-trim-sum")];
+  const double slope = (sum >= 0.0 ? 23.0 : 28.0) * 0.01745;
+  EXPECT_NEAR(ba[act], 60.0 * slope, 1e-6 * 60.0 * slope) << "pitch-trim-sum " << sum;
+  EXPECT_EQ(ba[q], 0.0);
+}
 
 // Measured: 0.0381 ft/s of a 0.306 ft/s peak at 1 deg, 0.0087 ft/s at 0.5 deg (ratio 4.36).
 TEST(LinearizeConsistency, ElevatorDoubletC172xCruiseSpeed) {
