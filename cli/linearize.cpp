@@ -22,7 +22,9 @@ void usage() {
                "[--sce=FILE.sce] [--h5=FILE.h5]\n"
                "         [--subset=longitudinal|lateral] [--richardson] [--step=REL]\n"
                "         [--states=Vt,Alpha,...] [--inputs=PROP,...] [--outputs=PROP,...]\n"
-               "         [--property-state=VALUE:RATE]...\n"
+               "         [--property-state=VALUE:RATE]... [--no-fcs-states | --all-fcs-states]\n"
+               "FCS filters, lagged actuators and sensors and integrals are states after the\n"
+               "flight states (docs/linearize.md); --no-fcs-states gives JSBSim's state set.\n"
                "Trims first (exit 1 when the trim fails), then prints A, B, C, D and the modes.\n";
 }
 
@@ -75,6 +77,10 @@ int linearize_command(const std::vector<std::string>& args) {
         json = true;
       else if (a == "--richardson")
         sel.richardson = true;
+      else if (a == "--no-fcs-states")
+        sel.fcs_states = false;
+      else if (a == "--all-fcs-states")
+        sel.fcs_all_states = true;
       else if ((v = opt(a, "--mat")))
         mat = *v;
       else if ((v = opt(a, "--sce")))
@@ -113,7 +119,7 @@ int linearize_command(const std::vector<std::string>& args) {
       throw std::invalid_argument("--subset: longitudinal or lateral");
     const auto ms = lin::modes(ss);
     if (!mat.empty()) lin::write_mat(ss, ms, mat);
-    if (!sce.empty()) lin::write_sce(ss, sce);
+    if (!sce.empty()) lin::write_sce(ss, sce, true);
     if (!h5.empty()) lin::write_h5(ss, ms, h5, provenance(args));
     if (json)
       std::cout << lin::to_json(ss, ms) << "\n";
