@@ -420,16 +420,66 @@ StateSpace subset(const StateSpace& ss, const std::vector<std::string>& states,
   return pick(ss, xi, ui);
 }
 
+namespace {
+
+// Whether model state k (FCS or property) couples to the named states or inputs: an element
+// of its row or column of A, or of its row of B, above 1e-6 of the largest of them all (so that
+// the round-off a wings-level trim leaves between the axes does not count).
+bool couples(const StateSpace& ss, long k, const std::vector<std::string>& states,
+             const std::vector<std::string>& inputs) {
+  const double top = std::max({ss.A.row(k).cwiseAbs().maxCoeff(), ss.A.col(k).cwiseAbs().maxCoeff(),
+                               ss.B.cols() ? ss.B.row(k).cwiseAbs().maxCoeff() : 0.0});
+  const double floor = 1e-6 * top;
+  for (long i = 0; i < ss.A.rows(); ++i)
+    for (const auto& n : states)
+      if (ss.states[static_cast<std::size_t>(i)] == n &&
+          (std::abs(ss.A(i, k)) > floor || std::abs(ss.A(k, i)) > floor))
+        return true;
+  for (long j = 0; j < ss.B.cols(); ++j)
+    for (const auto& n : inputs)
+      if (ss.inputs[static_cast<std::size_t>(j)] == n && std::abs(ss.B(k, j)) > floor) return true;
+  return false;
+}
+
+std::vector<std::string> lon_states() { return {"Vt", "Alpha", "Theta", "Q", "Alt"}; }
+std::vector<std::string> lon_inputs() { return {"fcs/throttle-cmd-norm", "fcs/elevator-cmd-norm"}; }
+std::vector<std::string> lat_states() { return {"Beta", "Phi", "P", "Psi", "R"}; }
+std::vector<std::string> lat_inputs() { return {"fcs/aileron-cmd-norm", "fcs/rudder-cmd-norm"}; }
+
+// `axis` and the model states (FCS, property: names with a '/') that couple to it or to its
+// inputs, directly or through each other (a filter between a sensor and an actuator).
+std::vector<std::string> with_model_states(const StateSpace& ss, std::vector<std::string> axis,
+                                           const std::vector<std::string>& inputs) {
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (long k = 0; k < static_cast<long>(ss.states.size()); ++k) {
+      const std::string& n = ss.states[static_cast<std::size_t>(k)];
+      if (n.find('/') == std::string::npos ||
+          std::find(axis.begin(), axis.end(), n) != axis.end() || !couples(ss, k, axis, inputs))
+        continue;
+      axis.push_back(n);
+      grew = true;
+    }
+  }
+  return axis;
+}
+
+}  // namespace
+
+// Model states go with the axis they couple to; one that couples to neither stays in the
+// longitudinal subset.
 StateSpace longitudinal(const StateSpace& ss) {
-  std::vector<std::string> x = {"Vt", "Alpha", "Theta", "Q", "Alt"};
+  std::vector<std::string> x = with_model_states(ss, lon_states(), lon_inputs());
+  const std::vector<std::string> lat = with_model_states(ss, lat_states(), lat_inputs());
   for (const auto& n : ss.states)
-    if (n.find('/') != std::string::npos) x.push_back(n);
-  return subset(ss, x, {"fcs/throttle-cmd-norm", "fcs/elevator-cmd-norm"});
+    if (n.find('/') != std::string::npos && std::find(x.begin(), x.end(), n) == x.end() &&
+        std::find(lat.begin(), lat.end(), n) == lat.end())
+      x.push_back(n);
+  return subset(ss, x, lon_inputs());
 }
 
 StateSpace lateral(const StateSpace& ss) {
-  return subset(ss, {"Beta", "Phi", "P", "Psi", "R"},
-                {"fcs/aileron-cmd-norm", "fcs/rudder-cmd-norm"});
+  return subset(ss, with_model_states(ss, lat_states(), lat_inputs()), lat_inputs());
 }
 
 }  // namespace sortie::lin

@@ -89,8 +89,9 @@ StateSpace linearize(const Model& m, const State& point, const Selection& sel);
 // (optional) receives the state JSBSim leaves behind (x0 and u0 re-set through the setters).
 StateSpace jsbsim_linearize(const Model& m, const State& point, const InitialConditions& ic,
                             const IcEnvironment& env, State* after = nullptr);
-// The longitudinal (Vt Alpha Theta Q Alt + property states) and lateral-directional
-// (Beta Phi P Psi R) subsets, with their inputs (throttle, elevator / aileron, rudder).
+// The longitudinal (Vt Alpha Theta Q Alt) and lateral-directional (Beta Phi P Psi R) subsets,
+// with their inputs (throttle, elevator / aileron, rudder); FCS and property states go with the
+// axis whose states or inputs they couple to (both if both; longitudinal if neither).
 StateSpace longitudinal(const StateSpace& ss);
 StateSpace lateral(const StateSpace& ss);
 StateSpace subset(const StateSpace& ss, const std::vector<std::string>& states,

@@ -252,6 +252,8 @@ void expect_pitch_consistent(const Compare& one) {
 
 // Speed: the difference is second order in the input.
 void expect_speed_second_order(const Compare& one, const Compare& half) {
+  std::printf("  Vt worst %.4e of peak %.4e; half input: %.4e (ratio %.2f)\n", one.err[0],
+              one.peak[0], half.err[0], one.err[0] / half.err[0]);
   EXPECT_NEAR(one.err[0] / half.err[0], 4.0, 0.5)
       << "Vt: peak " << one.peak[0] << ", worst " << one.err[0];
 }
@@ -296,7 +298,8 @@ TEST(LinearizeConsistency, C172xElevatorColumnsDt) {
   EXPECT_EQ(ba[q], 0.0);
 }
 
-// Measured: 0.0381 ft/s of a 0.306 ft/s peak at 1 deg, 0.0087 ft/s at 0.5 deg (ratio 4.36).
+// Measured: 0.0378 ft/s of a 0.306 ft/s peak at 1 deg, 0.0087 ft/s at 0.5 deg (ratio 4.36)
+// (0.0381 with the lag removed).
 TEST(LinearizeConsistency, ElevatorDoubletC172xCruiseSpeed) {
   expect_speed_second_order(run_c172x(1.0), run_c172x(0.5));
 }

@@ -198,8 +198,8 @@ std::string read_text(const std::filesystem::path& file) {
 }
 
 // The bundled F-16 in a temp root, its elevator fed through a 20/s lag and a pure gain of 1
-// when `lag`.
-std::filesystem::path f16_root(bool lag) {
+// when `lag`, its aileron command through a 30/s lag when `aileron`.
+std::filesystem::path f16_root(bool lag, bool aileron = false) {
   namespace fs = std::filesystem;
   const fs::path src = test::source_dir() / "aircraft/f16-stevens-lewis";
   const fs::path root = test::make_temp_dir(lag ? "lin-f16-lag" : "lin-f16");
@@ -221,13 +221,28 @@ std::filesystem::path f16_root(bool lag) {
              "<lag>20</lag><output>fcs/elevator-act-norm</output></actuator>\n"
              "<pure_gain name=\"fcs/elevator-gain\"><input>fcs/elevator-actuator</input>"
              "<gain>1.0</gain></pure_gain>\n");
+  if (aileron) {
+    const std::string afn = "<fcs_function name=\"fcs/left-aileron-pos-deg\">";
+    const auto aat = xml.find(afn);
+    EXPECT_NE(aat, std::string::npos);
+    const std::string acmd = "<property>fcs/aileron-cmd-norm</property>";
+    const auto ain = xml.find(acmd, aat);
+    EXPECT_NE(ain, std::string::npos);
+    xml.replace(ain, acmd.size(), "<property>fcs/aileron-actuator</property>");
+    xml.insert(aat,
+               "<actuator name=\"fcs/aileron-actuator\"><input>fcs/aileron-cmd-norm</input>"
+               "<lag>30</lag></actuator>\n");
+  }
   std::ofstream(ac / "f16-stevens-lewis.xml") << xml;
   return root;
 }
 
-lin::StateSpace f16_linear(bool lag, double dt, lin::Selection sel = {}) {
+// Trimmed level; states Vt Alpha Theta Q Alt and the elevator input unless `all` (JSBSim's 12
+// and 4).
+lin::StateSpace f16_linear(bool lag, double dt, lin::Selection sel = {}, bool aileron = false,
+                           bool all = false) {
   RunOptions o;
-  o.root = f16_root(lag);
+  o.root = f16_root(lag, aileron);
   o.aircraft = "f16-stevens-lewis";
   o.outputs = false;
   o.dt = dt;
@@ -237,8 +252,10 @@ lin::StateSpace f16_linear(bool lag, double dt, lin::Selection sel = {}) {
   const trim::TrimResult r =
       trim::solve(sim.model(), sim.state(), trim::parse_trim_element(el, sim.model(), sim.state()));
   EXPECT_TRUE(r.converged) << r.reason;
-  sel.states = {"Vt", "Alpha", "Theta", "Q", "Alt"};
-  sel.inputs = {"fcs/elevator-cmd-norm"};
+  if (!all) {
+    sel.states = {"Vt", "Alpha", "Theta", "Q", "Alt"};
+    sel.inputs = {"fcs/elevator-cmd-norm"};
+  }
   lin::StateSpace ss = lin::linearize(sim.model(), r.state, sel);
   std::filesystem::remove_all(o.root);
   return ss;
@@ -273,6 +290,22 @@ TEST(LinearizeFcs, F16LagActuatorClosedForm) {
   const lin::StateSpace held = f16_linear(true, dt, off);
   ASSERT_EQ(held.A.rows(), 5);
   EXPECT_NEAR(held.B(3, 0), share * plain.B(3, 0), 1e-6 * std::abs(plain.B(3, 0)));
+}
+
+// The subsets take each FCS state with the axis it belongs to: the elevator's lag with the
+// longitudinal states, the aileron's with the lateral ones, each with its B entry (20 and 30
+// times a command gain of 1).
+TEST(LinearizeFcs, SubsetsTakeTheirFcsStates) {
+  const lin::StateSpace ss = f16_linear(true, 1.0 / 120.0, {}, true, true);
+  ASSERT_EQ(ss.A.rows(), 14);
+  const lin::StateSpace lon = lin::longitudinal(ss), lat = lin::lateral(ss);
+  EXPECT_EQ(lon.states, (std::vector<std::string>{"Vt", "Alpha", "Theta", "Q", "Alt",
+                                                  "fcs/elevator-actuator"}));
+  EXPECT_EQ(lat.states,
+            (std::vector<std::string>{"Beta", "Phi", "P", "Psi", "R", "fcs/aileron-actuator"}));
+  EXPECT_NEAR(lon.B(5, 1), 20.0, 1e-9);  // inputs throttle, elevator
+  EXPECT_NEAR(lat.B(5, 0), 30.0, 1e-9);  // inputs aileron, rudder
+  EXPECT_NEAR(lat.A(5, 5), -30.0, 1e-9);
 }
 
 }  // namespace
