@@ -40,6 +40,7 @@ import itertools
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -54,7 +55,32 @@ S = 14.76 * 10.7639104  # wing area [ft^2]
 RHO0 = 0.0023768924  # [slug/ft^3]
 SEA_LEVEL = 100.0  # ft, as the tests (the tail skid and wing tips touch the field at 0 ft)
 MAXHP = 95.3  # published
-CD0_MODEL, K_MODEL = 0.0255, 0.047  # aircraft/p2006t/Systems/p2006t_fcs.xml
+
+
+def model_knobs(root=REPO):
+    """The model's estimated quantities, read from its files: CD0 and k
+    (Systems/p2006t_fcs.xml), the propeller's <ct_factor> (MTV-21-A-C-F.xml; 1 if absent) and
+    the one-engine-out drag terms of p2006t.xml (sideslip CD_beta2 beta^2, rudder CD_dr |dr|)
+    over the first estimate's (0.2, 0.03)."""
+    d = os.path.join(root, "aircraft/p2006t")
+    fcs = open(os.path.join(d, "Systems/p2006t_fcs.xml")).read()
+    cd0 = float(re.search(r'<property value="([0-9.]+)"> aero/p2006t/CD0 <', fcs).group(1))
+    k = float(re.search(r'<property value="([0-9.]+)"> aero/p2006t/k <', fcs).group(1))
+    prop = re.sub(r"<!--.*?-->", "", open(os.path.join(d, "MTV-21-A-C-F.xml")).read(), flags=re.S)
+    m = re.search(r"<ct_factor>\s*([0-9.]+)\s*</ct_factor>", prop)
+    ct = float(m.group(1)) if m else 1.0
+    aero = re.sub(r"<!--.*?-->", "", open(os.path.join(d, "p2006t.xml")).read(), flags=re.S)
+    b2 = float(re.search(r"<value>\s*([0-9.]+)\s*</value>\s*<property> aero/beta-rad </property>\s*"
+                         r"<property> aero/beta-rad </property>", aero).group(1))
+    dr = float(re.search(r"<value>\s*([0-9.]+)\s*</value>\s*<abs>\s*<property> fcs/rudder-pos-rad",
+                         aero).group(1))
+    return cd0, k, ct, b2 / 0.2, dr / 0.03
+
+
+CD0_MODEL, K_MODEL, CT_FACTOR_MODEL, OEI_SCALE_B2, OEI_SCALE_DR = model_knobs()
+# The one-engine-out drag scale s of the model: its rudder term's. (The trims fly one engine out
+# without sideslip, banked, so the sideslip term adds nothing there.)
+S_MODEL = OEI_SCALE_DR
 ALTS = [SEA_LEVEL, 2000, 4000, 6000, 7000, 8000, 9000, 10000, 11000, 12000, 13000, 14000, 15000,
         16000, 18000]
 SPEEDS = [60, 70, 80, 90, 100, 115, 130, 145, 160, 175]
@@ -117,7 +143,9 @@ def measure(sx):
             for j, v in enumerate(SPEEDS):
                 t = sx.trim(v, h, adv)
                 T[i, j], P[i, j] = t["thrust"], t["hp"]
-        grid[rpm] = (T, P)
+        # Isolated propeller: the thrust is linear in <ct_factor> (the governor, rpm and power
+        # are not, cp_factor 1), so the sweep's f is installed / isolated, whatever the model's.
+        grid[rpm] = (T / CT_FACTOR_MODEL, P)
     return grid
 
 
@@ -212,7 +240,8 @@ def fits(sx, grid):
         ddv = W * (a["roc"] - o["roc"]) / 60.0 - o["thrust"] * v * KT
         cls.append(W / (q * S))
         dcd.append(ddv / (v * KT) / (q * S))
-    return trim_fit, np.polyfit(cls, dcd, 2)
+    # Per unit of the first estimate's one-engine-out drag terms (the model has S_MODEL).
+    return trim_fit, np.polyfit(cls, dcd, 2) / S_MODEL
 
 
 def figures(c, cd0, k, f, s_oei, eta_m, rpm_climb):
@@ -236,10 +265,77 @@ def figures(c, cd0, k, f, s_oei, eta_m, rpm_climb):
         dict(vmax=vmax, v75=v75, v65=v65, aeo=aeo, oei=oei, roc12160=lo, roc13440=hi)
 
 
+def bisect(fn, lo, hi, n=30):
+    """The root of fn, increasing or decreasing, between lo and hi."""
+    flo = fn(lo)
+    for _ in range(n):
+        m = 0.5 * (lo + hi)
+        if (fn(m) > 0) == (flo > 0):
+            lo = m
+        else:
+            hi = m
+    return 0.5 * (lo + hi)
+
+
+def model_figures(sx):
+    """The seven figures on the model's own trims, as the tests take them: max speed at full
+    power (5800 rpm), the level speeds at 75% / 65% power (5800 rpm), the stall (flaps 35 deg,
+    gear down, the slowest level trim that converges), the best climbs at 5500 rpm over
+    70-100 KTAS in 5 kt steps, the best climb at 12,800 ft (so) and the altitude of 100 ft/min
+    (over 70-100 KEAS)."""
+    def best(h, oei=False):
+        return max(sx.trim(v, h, RPM[5500], oei=oei)["roc"] for v in range(70, 101, 5))
+
+    def level_hp(v, h):
+        t = sx.trim(v, h, 1.0, gamma=0.0)
+        return t["hp"] if t["ok"] else 1e9
+
+    def stall_ok(v):
+        c = [sx.exe, "trim", "--root=" + sx.root, "--aircraft=p2006t", "--initfile=cruise_init",
+             "--mode=full", "--json", f"--vt={v * KT}", f"--altitude={SEA_LEVEL}",
+             f"--spec={REPO}/aircraft/p2006t/trim-symmetric.xml", "--property=fcs/throttle-link-norm=1",
+             "--target=flight-path/gamma-rad=0:1e-9", "--property=fcs/advance-cmd-norm=1",
+             "--property=fcs/advance-cmd-norm[1]=1", "--property=fcs/mixture-cmd-norm=1",
+             "--property=fcs/mixture-cmd-norm[1]=1", "--property=fcs/throttle-cmd-norm=0.8",
+             "--property=fcs/throttle-cmd-norm[1]=0.8", "--property=fcs/flap-cmd-norm=1",
+             "--property=fcs/flap-pos-deg=35", "--property=gear/gear-pos-norm=1"]
+        r = subprocess.run(c, capture_output=True, text=True, cwd=sx.root)
+        return r.returncode == 0 and '"converged": true' in r.stdout
+
+    vmax = bisect(lambda v: sx.trim(v, SEA_LEVEL, 1.0)["roc"], 120.0, 180.0)
+    v75 = bisect(lambda v: level_hp(v, 7000) - 0.75 * MAXHP, 110.0, 170.0)
+    v65 = bisect(lambda v: level_hp(v, 9000) - 0.65 * MAXHP, 100.0, 160.0)
+    vs = bisect(lambda v: 1.0 if stall_ok(v) else -1.0, 40.0, 55.0, 12)
+    def best_eas(h):  # 70-100 KEAS (at altitude 70 KTAS is below the stall)
+        return max(sx.trim(v / math.sqrt(sigma(h)), h, RPM[5500])["roc"] for v in range(70, 101, 5))
+
+    h100 = bisect(lambda h: best_eas(h) - 100.0, 12000.0, 25000.0, 14)
+    return [("max speed [kt]", 154, vmax), ("cruise 75%, 7000 ft [kt]", 145, v75),
+            ("cruise 65%, 9000 ft [kt]", 135, v65), ("stall, flaps down [kt]", 47, vs),
+            ("max climb [ft/min]", 1210, best(SEA_LEVEL)),
+            ("one engine out [ft/min]", 350, best(SEA_LEVEL, True)),
+            ("ceiling [ft] (climb at 12,800 ft)", 12800, h100, best(12800))]
+
+
+def print_figures(sx):
+    print(f"The seven figures on the model's trims (root {sx.root}):")
+    print("  figure                               published    model   deviation")
+    for row in model_figures(sx):
+        name, ref, x = row[:3]
+        extra = f"  ({row[3]:.0f} ft/min)" if len(row) > 3 else ""
+        print(f"  {name:36s} {ref:9.0f} {x:9.1f}   {100 * (x / ref - 1):+6.1f}%{extra}")
+
+
 def main(argv):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sortie", default=os.path.join(REPO, "build/cli/sortie"))
+    ap.add_argument("--figures", metavar="ROOT", nargs="?", const=REPO,
+                    help="only print the seven figures of the model under ROOT (default this "
+                         "checkout) from its trims, and exit")
     args = ap.parse_args(argv)
+    if args.figures:
+        print_figures(Sortie(args.sortie, os.path.abspath(args.figures)))
+        return 0
     sx = Sortie(args.sortie)
 
     grid = measure(sx)
@@ -280,17 +376,19 @@ def main(argv):
     print("  The sweep below takes the friction in closed form with the sea-level power kept.)")
     T, P = grid[5500]
     x = T[0] * np.array(SPEEDS) * KT / W * 60.0
-    print("\nOne engine's thrust power / W at sea level, 5500 rpm [ft/min]:",
+    print("\nOne engine's thrust power / W at sea level, 5500 rpm, isolated propeller (f = 1) "
+          "[ft/min]:",
           ", ".join(f"{v} kt {xx:.0f}" for v, xx in zip(SPEEDS[:5], x[:5])))
     print("  the two climbs within 5% allow at most 1.05 x 1210 - 0.95 x 350 = 938 (plus the "
           "one-engine-out drag)")
 
     # The closed form against the model's own trims at its own polar.
-    _, m = figures(c, CD0_MODEL, K_MODEL, 1.0, 1.0, None, 5500)
+    _, m = figures(c, CD0_MODEL, K_MODEL, CT_FACTOR_MODEL, S_MODEL, None, 5500)
     direct_aeo = max(sx.trim(v, SEA_LEVEL, RPM[5500])["roc"] for v in range(70, 101, 5))
     direct_oei = max(sx.trim(v, SEA_LEVEL, RPM[5500], oei=True)["roc"] for v in range(70, 101, 5))
     direct_13 = max(sx.trim(v, 13440, RPM[5500])["roc"] for v in range(70, 101, 5))
-    print(f"\nClosed form vs model trims (CD0 {CD0_MODEL}, k {K_MODEL}, 5500 rpm): best climb "
+    print(f"\nClosed form vs model trims (CD0 {CD0_MODEL}, k {K_MODEL}, f {CT_FACTOR_MODEL}, "
+          f"s {S_MODEL:.2f}, 5500 rpm): best climb "
           f"{float(m['aeo']):.0f} vs {direct_aeo:.0f}, one engine out {float(m['oei']):.0f} vs "
           f"{direct_oei:.0f}, at 13,440 ft {float(m['roc13440']):.0f} vs {direct_13:.0f} ft/min; "
           f"max speed {float(m['vmax']):.1f} kt")
@@ -329,7 +427,44 @@ def main(argv):
         print(f"  {f:.2f}  {s_oei:.1f}    {em:5s}  {rpm}  {npts:5d}   {ncruise}")
     if not cc:
         print("  none")
+
+    pick(c)
     return 0
+
+
+FIGS = (("vmax", 154.0), ("v75", 145.0), ("v65", 135.0), ("aeo", 1210.0), ("oei", 350.0))
+
+
+def pick(c):
+    """The model's engine (eta_m as FGPiston), climbs at maximum continuous power (5500 rpm,
+    as the tests), installation loss 3-8% (f 0.92-0.97): the combination whose worst figure of
+    the six (stall aside) is furthest inside its 5% band."""
+    cd0 = np.arange(0.018, 0.03601, 0.00025)[:, None]
+    k = np.arange(0.036, 0.07201, 0.0005)[None, :]
+    print("\nMost margin on the six figures (max speed, both cruises, both climbs), model engine,")
+    print("5500 rpm climbs; margin = 5% less the worst figure's deviation:")
+    print("  f      s_oei  CD0      k       margin  max speed  cruise 75%  65%    climb  one out")
+    best = None
+    for f in np.arange(0.92, 0.97001, 0.005):
+        row = None
+        for s_oei in (0.5, 0.75, 1.0, 1.25, 1.5):
+            _, val = figures(c, cd0, k, f, s_oei, None, 5500)
+            devs = np.array([np.abs(val[n] / ref - 1.0) for n, ref in FIGS])
+            dev = np.where(np.isnan(devs.max(axis=0)), np.inf, devs.max(axis=0))
+            # Ties on the worst figure (within 0.05%): the least squares of all six.
+            ss = np.where(dev <= dev.min() + 5e-4, (devs ** 2).sum(axis=0), np.inf)
+            i = np.unravel_index(np.argmin(ss), dev.shape)
+            if row is None or dev[i] < row[0]:
+                row = (dev[i], f, s_oei, float(cd0[i[0], 0]), float(k[0, i[1]]),
+                       [float(val[n][i]) for n, _ in FIGS])
+        dv, f, s_oei, cd, kk, v = row
+        print(f"  {f:.3f}  {s_oei:.2f}   {cd:.5f}  {kk:.4f}  {100 * (0.05 - dv):5.2f}%  "
+              f"{v[0]:6.1f}     {v[1]:6.1f}      {v[2]:6.1f}  {v[3]:6.0f}  {v[4]:6.0f}")
+        if best is None or dv < best[0]:
+            best = row
+    dv, f, s_oei, cd, kk, v = best
+    print(f"Pick: f {f:.3f}, s_oei {s_oei:.2f}, CD0 {cd:.5f}, k {kk:.4f}: margin {100 * (0.05 - dv):.2f}%")
+    return best
 
 
 if __name__ == "__main__":

@@ -29,6 +29,10 @@
   <maxpitch> 85 </maxpitch>
   <minrpm> 1800 </minrpm>
   <maxrpm> 2388 </maxrpm>
+  <!-- Installation (ours, see the note above): installed thrust = 0.92 x the isolated
+       propeller's (published tables, i.e. 1.0); power absorbed as published (cp_factor 1). -->
+  <ct_factor> 0.92 </ct_factor>
+  <cp_factor> 1.0 </cp_factor>
 
   <!-- rows J = 0.4 ... 1.3, column 20: published -->
   <table name="C_THRUST" type="internal">

@@ -284,7 +284,7 @@
               <property> aero/beta-rad </property>
             </product>
             <product> <value> 0.02 </value> <abs> <property> fcs/elevator-pos-rad </property> </abs> </product>
-            <product> <value> 0.03 </value> <abs> <property> fcs/rudder-pos-rad </property> </abs> </product>
+            <product> <value> 0.015 </value> <abs> <property> fcs/rudder-pos-rad </property> </abs> </product>
           </sum>
         </product>
       </function>

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -108,13 +109,14 @@ struct FullPower {
 // 1: 5800 rpm, take-off), over `sweep` (sortie trim --sweep=NAME=START:STOP:STEP ..., the last
 // fastest). Per point: the sweep values, the flight-path angle, the left engine's thrust, the
 // weight and the density ratio.
-std::vector<std::pair<std::vector<double>, FullPower>> full_power(double alt_ft, double advance,
-                                                                  bool oei,
-                                                                  const std::string& sweep) {
+// `root` holds aircraft/p2006t (default: the bundled one).
+std::vector<std::pair<std::vector<double>, FullPower>> full_power(
+    double alt_ft, double advance, bool oei, const std::string& sweep,
+    const std::filesystem::path& root = source_dir()) {
   const auto csv = make_temp_dir("p2006t_full_power") / "sweep.csv";
   std::ostringstream c;
   c.precision(10);
-  c << sortie_exe().string() << " trim --root=" << source_dir().string()
+  c << sortie_exe().string() << " trim --root=" << root.string()
     << " --aircraft=p2006t --initfile=cruise_init --mode=full --altitude=" << alt_ft
     << " --spec=aircraft/p2006t/trim-full-power.xml --target=flight-path/gamma-rad=0:1e9"
     << " --target=propulsion/engine/thrust-lbs=0:1e9 --target=inertia/weight-lbs=0:1e9"
@@ -169,6 +171,36 @@ std::string climb_speeds(double sigma) {
   return s.str();
 }
 
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const std::filesystem::path kPropeller = "aircraft/p2006t/MTV-21-A-C-F.xml";
+
+// The model's installation factor: the propeller file's <ct_factor> (NAN if absent).
+double ct_factor() {
+  const std::string text = read_text(source_dir() / kPropeller);
+  const auto at = text.find("<ct_factor>");
+  return at == std::string::npos ? NAN : std::stod(text.substr(at + 11));
+}
+
+// A copy of the bundled aircraft whose propellers are the published tables in free air: the
+// propeller file's <ct_factor> set to 1.
+std::filesystem::path isolated_propeller_root() {
+  const auto root = make_temp_dir("p2006t_isolated");
+  std::filesystem::create_directories(root / "aircraft");
+  std::filesystem::copy(source_dir() / "aircraft/p2006t", root / "aircraft/p2006t",
+                        std::filesystem::copy_options::recursive);
+  std::string text = read_text(root / kPropeller);
+  const auto a = text.find("<ct_factor>"), b = text.find("</ct_factor>");
+  if (a != std::string::npos && b != std::string::npos) text.replace(a, b - a, "<ct_factor> 1.0 ");
+  write_file(root / kPropeller, text);
+  return root;
+}
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -205,11 +237,9 @@ TEST(P2006TPerformance, Stall47ktFlapsDown) {
   EXPECT_FALSE(trim(0.95 * 47, kSeaLevelFt, 0, landing).converged);
 }
 
-// Known failing: best climb measured 1375 ft/min at 70 KTAS at maximum continuous power (+13.6%;
-// 1451 at take-off power), with the one-engine figure met (356 ft/min). No drag polar meets both
-// climbs with the published engine and propeller: see
-// ClimbFiguresNeedLessThanOneEnginesThrustPower.
-TEST(P2006TPerformance, DISABLED_MaxClimb1210fpmAtSeaLevel) {
+// At maximum continuous power. Measured 1256 ft/min at 70 KTAS (+3.8%; 1326 at take-off power).
+// Met only with the propeller's installation loss: see ClimbFiguresNeedAnInstallationLoss.
+TEST(P2006TPerformance, MaxClimb1210fpmAtSeaLevel) {
   EXPECT_TRUE(climbs(0.95 * 1210, kSeaLevelFt, ""));
   EXPECT_FALSE(climbs(1.05 * 1210, kSeaLevelFt, ""));
 }
@@ -233,34 +263,59 @@ TEST(P2006TPerformance, DISABLED_ServiceCeiling12800ft) {
   EXPECT_FALSE(climbs(100, 1.05 * 12800, ""));
 }
 
-// Why the two climb figures cannot both be met, whatever the drag polar. Both are best climbs over
-// the same speeds (70-100 kt) with the same polar; at each speed V the all-engine climb exceeds
-// the one-engine-out climb by one engine's thrust power over the weight, x(V) = T V / W, plus the
-// drag of flying on one engine, d(V) >= 0 (rudder, sideslip, aileron, the feathered propeller).
-// So, with V_oei the best one-engine-out speed,
+// Why the two climb figures need an installation loss on the published propeller. Both are best
+// climbs over the same speeds (70-100 kt) with the same polar; at each speed V the all-engine
+// climb exceeds the one-engine-out climb by one engine's thrust power over the weight,
+// x(V) = T V / W, plus the drag of flying on one engine, d(V) >= 0 (rudder, sideslip, aileron,
+// the feathered propeller). So, with V_oei the best one-engine-out speed,
 //   best(all) - best(one out) >= all(V_oei) - one_out(V_oei) = x(V_oei) + d(V_oei) >= min_V x(V),
-// while within 5% the figures allow at most 1.05 x 1210 - 0.95 x 350 = 938 ft/min. The published
-// engine (95.3 hp) and propeller (efficiency 0.826) give 948 ft/min at maximum continuous power
-// (5516 rpm) and 988 at take-off power (5800 rpm) -- more power only widens the gap -- and the
-// model's one-engine-out drag adds about 70 ft/min. Measured: min x 948 / 988 ft/min.
-TEST(P2006TPerformance, ClimbFiguresNeedLessThanOneEnginesThrustPower) {
-  const double allowed = 1.05 * 1210 - 0.95 * 350;
+// while within 5% the figures allow at most 1.05 x 1210 - 0.95 x 350 = 938 ft/min.
+// 1. The published engine (95.3 hp) and propeller tables in free air (isolated, <ct_factor> 1;
+//    efficiency 0.826) give min x 948 ft/min at maximum continuous power (5516 rpm) and 988 at
+//    take-off power (5800 rpm): with them no drag polar meets both climbs.
+// 2. The model installs the propeller with <ct_factor> f (0.92, aircraft/p2006t/MTV-21-A-C-F.xml:
+//    nacelle blockage and slipstream scrubbing), which scales the thrust alone (cp_factor 1: the
+//    governor, rpm and power are the isolated propeller's): x = f x isolated (within 0.5%: the
+//    climb angle, and so the flow through the disk, differ), min x 872 / 909 ft/min, and the
+//    model's gap best(all) - best(one out) at 5516 rpm lies in the figures' band, 782-938
+//    ft/min (measured 919).
+TEST(P2006TPerformance, ClimbFiguresNeedAnInstallationLoss) {
+  const double allowed = 1.05 * 1210 - 0.95 * 350, least = 0.95 * 1210 - 1.05 * 350;
+  const double f = ct_factor();
+  ASSERT_TRUE(f > 0.0 && f < 1.0) << "no installation loss in " << kPropeller;
+  const auto isolated = isolated_propeller_root();
   for (double advance : {0.8, 1.0}) {
+    const auto iso = full_power(kSeaLevelFt, advance, false, climb_speeds(1.0), isolated);
     const auto all = full_power(kSeaLevelFt, advance, false, climb_speeds(1.0));
     const auto out = full_power(kSeaLevelFt, advance, true, climb_speeds(1.0));
+    ASSERT_EQ(iso.size(), 7u);
     ASSERT_EQ(all.size(), 7u);
     ASSERT_EQ(out.size(), 7u);
-    double x_min = kInf;
+    double x_iso_min = kInf, x_min = kInf, best_all = -kInf, best_out = -kInf;
     for (std::size_t i = 0; i < all.size(); ++i) {
-      const FullPower &a = all[i].second, &o = out[i].second;
-      ASSERT_TRUE(a.converged && o.converged) << "advance " << advance << " vt " << a.vt_fps;
+      const FullPower &s = iso[i].second, &a = all[i].second, &o = out[i].second;
+      ASSERT_TRUE(s.converged && a.converged && o.converged)
+          << "advance " << advance << " vt " << a.vt_fps;
+      x_iso_min = std::min(x_iso_min, s.thrust_power_fpm());
       const double x = a.thrust_power_fpm();
       x_min = std::min(x_min, x);
+      best_all = std::max(best_all, a.roc_fpm());
+      best_out = std::max(best_out, o.roc_fpm());
+      // 2. The installation factor scales the thrust.
+      EXPECT_NEAR(a.thrust_lbs, f * s.thrust_lbs, 5e-3 * a.thrust_lbs) << "vt " << a.vt_fps;
       // The live engine gives the same thrust in both cases; the rest is the one-out drag.
       EXPECT_NEAR(o.thrust_lbs, a.thrust_lbs, 1e-3 * a.thrust_lbs);
       EXPECT_GE(a.roc_fpm() - o.roc_fpm() - x, 0.0) << "vt " << a.vt_fps;
     }
-    EXPECT_GT(x_min, allowed) << "advance " << advance;
+    // 1. Isolated: the climbs are inconsistent.
+    EXPECT_GT(x_iso_min, allowed) << "advance " << advance;
+    // 2. Installed: below the bound, and at maximum continuous power (the climb figures' power)
+    // the model's own gap within the figures' band.
+    EXPECT_LT(x_min, allowed) << "advance " << advance;
+    if (advance == 0.8) {
+      EXPECT_LT(best_all - best_out, allowed);
+      EXPECT_GT(best_all - best_out, least);
+    }
   }
 }
 

@@ -8,8 +8,8 @@
 <system name="p2006t-fcs">
   <!-- Re-tuned with trim against the certification figures at the published 95.3 hp (p2006t.xml,
        Drag): CD0 0.0255 and k 0.047, from the first estimate 0.0241 / 0.0473. -->
-  <property value="0.0255"> aero/p2006t/CD0 </property>
-  <property value="0.047"> aero/p2006t/k </property>
+  <property value="0.0235"> aero/p2006t/CD0 </property>
+  <property value="0.0438"> aero/p2006t/k </property>
   <property value="0.03"> aero/p2006t/Cm0 </property>
   <!-- JSBSim has per-side aileron positions only; one symmetric aileron angle is ours. -->
   <property> fcs/aileron-pos-rad </property>
