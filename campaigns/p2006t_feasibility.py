@@ -6,17 +6,21 @@ Figures (source material): max speed 154 kt at sea level; 145 kt at 75% power an
 ft/min one engine out; service ceiling 12,800 ft (100 ft/min). All at MTOW, ISA.
 
     /usr/bin/python3 campaigns/p2006t_feasibility.py [--sortie build/cli/sortie]
+    /usr/bin/python3 campaigns/p2006t_feasibility.py --figures [ROOT]   (the seven figures only)
 
-1. Measures the model with `sortie trim` (aircraft/p2006t, published engine and propeller):
-   one engine's full-throttle thrust and power on an (altitude, airspeed) grid at 5500 rpm
-   (maximum continuous) and 5800 rpm (take-off), the drag the trimmed model adds to its
-   parabolic polar (elevator trim drag and lift), and the drag of flying one engine out
-   (rudder, sideslip, aileron), as a function of the speed.
+1. Measures the model with `sortie trim` (aircraft/p2006t, published engine, the propeller with
+   the model's installation factor; its own knobs are read from its files): one engine's
+   full-throttle thrust (divided by the model's <ct_factor>: the isolated propeller's, the thrust
+   being linear in it) and power on an (altitude, airspeed) grid at 5500 rpm (maximum
+   continuous) and 5800 rpm (take-off), the drag the trimmed model adds to its parabolic polar
+   (elevator trim drag and lift), and the drag of flying one engine out (rudder, aileron, the
+   feathered propeller; the trims fly it banked without sideslip), as a function of the speed.
 2. Sweeps, in closed form on those measurements, the estimated quantities over ranges stated
    below and counts the figures met within 5% by each combination:
      CD0 0.018-0.036 and k 0.036-0.072 (e 1.0-0.5 at A = 8.8): the drag polar;
      f 0.85-1.0: installed thrust / isolated-propeller thrust (nacelle blockage, slipstream);
-     s 0.5-1.5: the one-engine-out drag, times the model's;
+     s 0.5-1.5: the one-engine-out drag over the first estimate's (rudder term 0.03 per rad;
+       the measured increment taken as proportional to the model's rudder term);
      eta_m 0.79 (the model's JSBSim friction) down to 0.55: mechanical efficiency at full
        throttle, 5800 rpm, sea level, set by extra static friction (the published 95.3 hp kept by
        recalibrating the fuel consumption, as FGPiston does from maxhp). This is the one engine
@@ -25,15 +29,27 @@ ft/min one engine out; service ceiling 12,800 ft (100 ft/min). All at MTOW, ISA.
        ram-air factor (the script prints their lapses), and the carburettors hold the mixture;
      climb power 5500 or 5800 rpm.
    Stall (47 kt) depends on CLmax and the flaps only and is met by the model; it is not swept.
+3. Picks, with the model's engine and 5500 rpm climbs (as the tests), over f 0.92-0.97 (the
+   typical installation loss, 3-8%), s 0.5-1.5 and the polar, the combination whose worst figure
+   of the six (stall aside) is furthest inside its 5% band; then, on the model's own trims at
+   that CD0, the k that gives the two climbs equal margins (the closed form reads the climbs
+   about 5 ft/min low).
 Prints the measured model, the closed form's check against the model's own trims (within 1%
-of the climbs), and which combinations meet how many figures.
+of the climbs), which combinations meet how many figures, and the pick.
 
-Result (model of 2026-12-24, CD0 0.0255, k 0.047): at most 6 of the 7 figures at once. The
-ceiling is never among them with the cruise figures; with both climbs it needs eta_m 0.55
-(friction 45% of the indicated power), which leaves less than 75% power at 7000 ft. The two
-climbs together need an installation loss (f <= 0.95), never with f = 1 (one engine's thrust
-power over the weight is 948 ft/min at 5516 rpm; 938 allowed). The same arguments, in closed
-form and on the model, are the last two tests of tests/acceptance/test_bundled_p2006t_performance.cpp.
+Result. With the isolated propeller (f = 1) the two climbs cannot both be met: one engine's
+thrust power over the weight is 948 ft/min at 5516 rpm, 938 allowed. Most figures at once: 6 of
+7; the ceiling is never among them with the cruise figures; with both climbs it needs eta_m
+0.55 (friction 45% of the indicated power), which leaves less than 75% power at 7000 ft. The
+pick (model of 2026-12-24): f 0.92, s 0.5, CD0 0.0235, k 0.0438, the model's values since
+(aircraft/p2006t/MTV-21-A-C-F.xml, p2006t.xml, Systems/p2006t_fcs.xml); its margin is set by the
+climbs, 1.2% each (the closed form's margin falls by about 0.3% per 0.005 of f: less loss,
+less margin; none left at f 0.94). On the model's trims (--figures): max speed 152.0 kt, cruise
+143.2 kt at 75% and 7000 ft, 136.9 kt at 65% and 9000 ft, stall 49.0 kt, best climb 1256 ft/min,
+one engine out 337 ft/min, ceiling about 19,200 ft (473 ft/min at 12,800 ft). The same
+arguments, on the model, are the last two tests of
+tests/acceptance/test_bundled_p2006t_performance.cpp (ClimbFiguresNeedAnInstallationLoss,
+CeilingNeedsAPowerLapseNoPistonEngineHas).
 """
 import argparse
 import itertools
@@ -428,8 +444,34 @@ def main(argv):
     if not cc:
         print("  none")
 
-    pick(c)
+    best = pick(c)
+    refine_k(sx, best[3], best[4])
     return 0
+
+
+def best_climbs(sx, cd0, k):
+    """The model's best climbs (all engines, one out) at 5500 rpm over 70-100 KTAS, as the
+    tests, at the polar (cd0, k) (written to aero/p2006t/CD0 and k)."""
+    props = (f"aero/p2006t/CD0={cd0}", f"aero/p2006t/k={k}")
+    return [max(sx.trim(v, SEA_LEVEL, RPM[5500], oei=o, props=props)["roc"] for v in range(70, 101, 5))
+            for o in (False, True)]
+
+
+def refine_k(sx, cd0, k0):
+    """The closed form is within about 5 ft/min of the model's climbs (the check above); on the
+    model's own trims (its f and one-engine-out drag), at the picked CD0, k for equal margins on
+    the two climbs (k moves both climbs alike and the speeds hardly: cruise CL is 0.3)."""
+    def balance(k):
+        a, o = best_climbs(sx, cd0, k)
+        return (1.05 * 1210 - a) / 1210 - (o - 0.95 * 350) / 350, a, o
+    lo, hi = k0 - 0.002, k0 + 0.002
+    blo, bhi = balance(lo)[0], balance(hi)[0]
+    k = lo + (hi - lo) * blo / (blo - bhi)
+    _, a, o = balance(k)
+    print(f"On the model's trims at CD0 {cd0:.5f} (f {CT_FACTOR_MODEL}, s {S_MODEL:.2f}): "
+          f"equal climb margins at k {k:.4f}: best climb {a:.0f} ft/min ({100 * (a / 1210 - 1):+.1f}%), "
+          f"one engine out {o:.0f} ({100 * (o / 350 - 1):+.1f}%)")
+    return k
 
 
 FIGS = (("vmax", 154.0), ("v75", 145.0), ("v65", 135.0), ("aeo", 1210.0), ("oei", 350.0))

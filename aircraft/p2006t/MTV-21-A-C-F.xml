@@ -19,6 +19,25 @@
     zero near J = 1.9.
   Gear ratio: the Rotax 912 S gearbox, 2.43 : 1 (5800 engine rpm = 2388 propeller rpm); the
   governor holds 1800-2388 propeller rpm (fcs/advance-cmd-norm 0 ... 1).
+  Installation (ours): the published curves are the isolated propeller's (free air). Installed
+  as a tractor on a wing nacelle, part of its thrust is lost to the airframe: the nacelle's
+  blockage of the flow through the disc and the pressure rise on the nacelle behind it
+  (ESDU 85015 introduces these effects and the thrust/drag bookkeeping that counts them as a
+  thrust decrement; ESDU 86017 is the method for a propeller ahead of a body), and the
+  scrubbing drag of the nacelle and wing in the slipstream (Raymer, Aircraft Design: A
+  Conceptual Approach, ch. 13). Typical losses are 3-8% of the isolated thrust. Not estimated
+  from the geometry (the nacelle lines are not published; scrubbing alone, with the slipstream's
+  dynamic pressure rise T / A_disc = 13 psf at the best climb over about 65 ft^2 of nacelle and
+  wing per side, Cf x form factor 0.006, is about 1.5%): the factor is fitted to the figures
+  within that range. Without a loss the two climb figures are inconsistent (one engine's
+  thrust power over the weight 948 ft/min, at most 938 allowed; tests/acceptance/
+  test_bundled_p2006t_performance.cpp, ClimbFiguresNeedAnInstallationLoss); the most margin
+  on the six figures is at the largest typical loss, 8% (campaigns/p2006t_feasibility.py):
+  <ct_factor> 0.92 (published, i.e. the tables as they stand: 1.0).
+  <cp_factor> stays 1 (published): the loss is a thrust decrement, the engine still delivers
+  and the propeller absorbs the published power. (A cp_factor c would only move the governed
+  blade angle: CT and CP scale together with the blade angle here, so the thrust would scale
+  by 1 / c, a second loss factor in disguise.) The published tables are unchanged.
 -->
 <propeller name="MTV-21-A-C-F">
   <ixx unit="KG*M2"> 0.3 </ixx>
@@ -29,8 +48,8 @@
   <maxpitch> 85 </maxpitch>
   <minrpm> 1800 </minrpm>
   <maxrpm> 2388 </maxrpm>
-  <!-- Installation (ours, see the note above): installed thrust = 0.92 x the isolated
-       propeller's (published tables, i.e. 1.0); power absorbed as published (cp_factor 1). -->
+  <!-- Installation (ours, the note above): thrust 0.92 x the isolated propeller's (published:
+       the tables as they stand, 1.0); power absorbed as published (cp_factor 1). -->
   <ct_factor> 0.92 </ct_factor>
   <cp_factor> 1.0 </cp_factor>
 

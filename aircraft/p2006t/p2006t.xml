@@ -37,22 +37,33 @@
         the published propeller efficiency (0.826) and 95.3 hp: CD0 0.0241, k 0.0473 (e =
         0.765). Re-tuned with the model's own trims (engines, governors and propellers
         settled; tests/acceptance/test_bundled_p2006t_performance.cpp) at the published
-        95.3 hp: CD0 0.0255, k 0.047 (e = 0.77, which includes the nacelles' and trim's
-        lift-dependent drag). Method: CD0 moves every high-speed figure alike, so it was set by
-        the three (max speed 154 kt at full power: 152 kt; cruise at 75% and 7000 ft: 143.5 kt,
-        published 145; at 65% and 9000 ft: 137 kt, published 135); k then by the one-engine
-        climb at maximum continuous power (5500 rpm, the power a climb to altitude may hold):
-        356 ft/min, published 350. The all-engine climb (1375 ft/min, published 1210) and the
-        service ceiling (about 20,000 ft: 493 ft/min at 13,440 ft, published 12,800 ft) are not
-        met, and no defensible model meets them with the other figures (the last two tests of
-        tests/acceptance/test_bundled_p2006t_performance.cpp, campaigns/p2006t_feasibility.py):
-        the gap between the two climbs is at least one engine's thrust power over the weight
-        (948 ft/min measured, at most 938 allowed within 5%) plus the one-engine-out drag (the
-        model's 67 ft/min at 70 kt: rudder, sideslip, aileron); and a service ceiling below
-        13,440 ft needs the full-throttle power there under 45% of sea level's, where this
-        engine (JSBSim's piston model) keeps 58% and any normally aspirated one about 60%
-        (density ratio 0.66).
-        Gear down adds 0.015; flaps 0.06 at 35 deg; sideslip 0.2 beta^2 (one engine out).
+        95.3 hp: CD0 0.0255, k 0.047 (e = 0.77). Those trims showed that with the published
+        propeller tables as they stand (free air, isolated) no polar meets the two climbs
+        together: their gap is at least one engine's thrust power over the weight (948 ft/min
+        measured, at most 938 allowed within 5%) plus the one-engine-out drag
+        (ClimbFiguresNeedAnInstallationLoss). The propeller is therefore installed with a
+        thrust loss, ct_factor 0.92 (MTV-21-A-C-F.xml, where the justification is), and
+        the polar re-tuned with it: CD0 0.0235, k 0.0438 (e = 0.83; the nacelles' and trim's
+        lift-dependent drag included). Method (campaigns/p2006t_feasibility.py): in closed
+        form on the model's measured engines, propellers and trim drag, over CD0 0.018-0.036,
+        k 0.036-0.072, installation loss 3-8% and the one-engine-out drag x 0.5-1.5, the
+        combination whose worst figure is furthest inside its 5% is the largest loss (8%), the
+        rudder drag x 0.5 (0.015 per rad, was 0.03; the sideslip term adds nothing there: the
+        one-engine-out trims fly banked without sideslip), CD0 0.0235; then k on the model's
+        own trims for equal margins on the two climbs. Measured on the trims (the tests;
+        before, at CD0 0.0255, k 0.047, no installation loss): max speed 152.0 kt (152.1),
+        published 154; cruise at 75% and 7000 ft 143.2 kt (143.5), published 145; at 65% and
+        9000 ft 136.9 kt (137.2), published 135; best climb at maximum continuous power (5500
+        rpm, the power a climb to altitude may hold) 1256 ft/min (1375), published 1210; one
+        engine out 337 ft/min (356), published 350. The climbs keep 1.2% of margin each: the
+        most the two allow with an 8% loss. The service ceiling (about 19,200 ft: 437 ft/min
+        at 13,440 ft, published 12,800 ft) is not met, and no defensible model meets it with
+        the climbs (CeilingNeedsAPowerLapseNoPistonEngineHas, whatever the installation): a
+        service ceiling below 13,440 ft needs the full-throttle power there under 45% of sea
+        level's, where this engine (JSBSim's piston model) keeps 58% and any normally
+        aspirated one about 60% (density ratio 0.66).
+        Gear down adds 0.015; flaps 0.06 at 35 deg; sideslip 0.2 beta^2; rudder 0.015 |dr|
+        (first estimate 0.03, above); elevator 0.02 |de|.
         The knobs are properties (aero/p2006t/CD0, k, Cm0 in Systems/p2006t_fcs.xml).
       * Lateral-directional: the published vertical tail (1.01 m^2 at 1.04 m) has a volume
         coefficient of 0.006, a tenth of any flying twin's, so it cannot be used to estimate
@@ -284,6 +295,7 @@
               <property> aero/beta-rad </property>
             </product>
             <product> <value> 0.02 </value> <abs> <property> fcs/elevator-pos-rad </property> </abs> </product>
+            <!-- rudder: first estimate 0.03, now 0.015 (the Drag note) -->
             <product> <value> 0.015 </value> <abs> <property> fcs/rudder-pos-rad </property> </abs> </product>
           </sum>
         </product>

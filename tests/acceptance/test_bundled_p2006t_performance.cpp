@@ -5,9 +5,10 @@
 // sea level, 350 ft/min with one engine out; service ceiling 12,800 ft (100 ft/min).
 // Power is the published 95.3 hp per engine (aircraft/p2006t/Rotax_912S3.xml). All at MTOW (the
 // default loading, CG 18.7% MAC).
-// Five figures are met. The all-engine climb and the service ceiling are not, and the last two
-// tests show from the model's engines and propellers that no drag polar meets them with the others
-// (ClimbFiguresNeedLessThanOneEnginesThrustPower, CeilingNeedsAPowerLapseNoPistonEngineHas).
+// Six figures are met, the two climbs only with the propeller's installation loss (thrust x 0.92,
+// aircraft/p2006t/MTV-21-A-C-F.xml; ClimbFiguresNeedAnInstallationLoss). The service ceiling is
+// not, and the last test shows from the model's engines and propellers that no drag polar meets it
+// with the climbs (CeilingNeedsAPowerLapseNoPistonEngineHas).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -180,10 +181,19 @@ std::string read_text(const std::filesystem::path& file) {
 
 const std::filesystem::path kPropeller = "aircraft/p2006t/MTV-21-A-C-F.xml";
 
+// Where the element <tag> starts in XML text, outside comments (npos if nowhere).
+std::size_t find_element(const std::string& text, const std::string& tag) {
+  for (std::size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + 1)) {
+    const auto open = text.rfind("<!--", at), close = text.rfind("-->", at);
+    if (open == std::string::npos || (close != std::string::npos && close > open)) return at;
+  }
+  return std::string::npos;
+}
+
 // The model's installation factor: the propeller file's <ct_factor> (NAN if absent).
 double ct_factor() {
   const std::string text = read_text(source_dir() / kPropeller);
-  const auto at = text.find("<ct_factor>");
+  const auto at = find_element(text, "<ct_factor>");
   return at == std::string::npos ? NAN : std::stod(text.substr(at + 11));
 }
 
@@ -195,7 +205,7 @@ std::filesystem::path isolated_propeller_root() {
   std::filesystem::copy(source_dir() / "aircraft/p2006t", root / "aircraft/p2006t",
                         std::filesystem::copy_options::recursive);
   std::string text = read_text(root / kPropeller);
-  const auto a = text.find("<ct_factor>"), b = text.find("</ct_factor>");
+  const auto a = find_element(text, "<ct_factor>"), b = text.find("</ct_factor>", a);
   if (a != std::string::npos && b != std::string::npos) text.replace(a, b - a, "<ct_factor> 1.0 ");
   write_file(root / kPropeller, text);
   return root;
@@ -254,9 +264,9 @@ TEST(P2006TPerformance, SingleEngineClimb350fpm) {
 }
 
 // Service ceiling: the altitude where the best climb is 100 ft/min.
-// Known failing: best climb measured 526 ft/min at 12,800 ft (565 at 12,160, 493 at 13,440; 100
-// ft/min at about 20,000 ft), at maximum continuous power. 100 ft/min at 12,800 ft is not
-// consistent with the climb figures for a normally aspirated engine: see
+// Known failing: best climb measured 473 ft/min at 12,800 ft (510 at 12,160, 437 at 13,440; 100
+// ft/min at about 19,200 ft over 70-100 KEAS), at maximum continuous power. 100 ft/min at 12,800 ft
+// is not consistent with the climb figures for a normally aspirated engine: see
 // CeilingNeedsAPowerLapseNoPistonEngineHas.
 TEST(P2006TPerformance, DISABLED_ServiceCeiling12800ft) {
   EXPECT_TRUE(climbs(100, 0.95 * 12800, ""));
@@ -323,8 +333,8 @@ TEST(P2006TPerformance, ClimbFiguresNeedAnInstallationLoss) {
 // At one weight the drag is a function of CL (the polar, trim drag included), so at altitude, at
 // the same equivalent airspeed V_e, the power required is sea level's over sqrt(sigma). With
 // lapse the ratio of an engine's thrust power there to sea level's at the same V_e (its minimum
-// over the climb speeds), x_max the largest sea-level x(V) of the test above and R0 the best
-// sea-level climb, the best climb at altitude h is at least (taken at R0's speed)
+// over the climb speeds), x_max the largest sea-level x(V) of the test above (installed) and R0
+// the best sea-level climb, the best climb at altitude h is at least (taken at R0's speed)
 //   R(h) >= R0 / sqrt(sigma) - 2 x_max (1 / sqrt(sigma) - lapse).                        (1)
 // (1) is not exact: a steep climb carries less of the weight on the wing (L = W cos gamma), and
 // the engines' thrust moment changes the trim drag; the model's trims put its error within 2% of
@@ -332,13 +342,13 @@ TEST(P2006TPerformance, ClimbFiguresNeedAnInstallationLoss) {
 // 1. With the model's engines: R(13,440 ft), 5% above the 12,800 ft figure, grows with R0, and
 //    the climb figures within 5% with the test above put R0 >= 0.95 x 350 + x_min (and >=
 //    0.95 x 1210); so the ceiling is above 13,440 ft whenever (1) there, less its error, exceeds
-//    100 ft/min. Measured at 5516 rpm: sigma 0.662, lapse 0.584, x_min 948, x_max 953:
-//    R >= 0.98 x 1280.6 x 1.229 - 2 x 953 x (1.229 - 0.584) = 313 ft/min (at 5800 rpm: lapse
-//    0.581, x 988-992, 305 ft/min). From the all-engine figure alone (R0 = 1149.5) the bound is
-//    155 ft/min at 5516 rpm and 99 at 5800.
-// 2. Whatever the engine (x nearly the same at all climb speeds, as here: 948-953): a ceiling
-//    below 13,440 ft needs R(h) < 100, i.e. with (1) and x <= R0 - R_oei (above), R0 <= 1270.5,
-//    R_oei >= 332.5 (the climb figures within 5%):
+//    100 ft/min. Measured at 5516 rpm: sigma 0.662, lapse 0.584, x_min 872, x_max 877:
+//    R >= 0.98 x 1204.8 x 1.229 - 2 x 877 x (1.229 - 0.584) = 320 ft/min (at 5800 rpm: lapse
+//    0.581, x 909-913, 313 ft/min). From the all-engine figure alone (R0 = 1149.5) the bound is
+//    253 ft/min at 5516 rpm and 202 at 5800.
+// 2. Whatever the engine and its installation (x nearly the same at all climb speeds, as here:
+//    872-877): a ceiling below 13,440 ft needs R(h) < 100, i.e. with (1) and x <= R0 - R_oei
+//    (above), R0 <= 1270.5, R_oei >= 332.5 (the climb figures within 5%):
 //      lapse < 1/sqrt(sigma) - (R0/sqrt(sigma) - 100) / (2 (R0 - R_oei))
 //            <= 1.229 - (1.229 x 1270.5 - 100) / (2 x 938) = 0.450,
 //    where the model keeps 0.58 (JSBSim's piston model: the air flow follows the density, the
@@ -347,12 +357,11 @@ TEST(P2006TPerformance, ClimbFiguresNeedAnInstallationLoss) {
 //    (Gagg-Ferrar 1.132 sigma - 0.132 = 0.62). 0.45 would take friction of about 45% of the
 //    indicated power at full throttle (the model's, JSBSim's FMEP: 21%), which would also leave
 //    less than 75% power at 7000 ft for the cruise figure (campaigns/p2006t_feasibility.py).
-// 3. Directly on the model (its engines and propellers), over drag polars CD0 0.020-0.036, k
-//    0.036-0.076: every polar whose all-engine climb is within 5% of 1210 ft/min still climbs at
-//    100 ft/min or more at 13,440 ft (measured: at least 194 ft/min at 5516 rpm, 161 at 5800, for
-//    all-engine climbs of 1172 and 1190), and each satisfies (1) (its error at most 19 ft/min,
-//    1.5% of R0, at k 0.076). This part (not the test above) also holds with a 10% installation
-//    loss (the propeller's thrust x 0.9, <ct_factor>; tried by hand).
+// 3. Directly on the model (its engines and installed propellers), over drag polars CD0
+//    0.020-0.036, k 0.036-0.076: every polar whose all-engine climb is within 5% of 1210 ft/min
+//    still climbs at 100 ft/min or more at 13,440 ft (measured: at least 282 ft/min at 5516 rpm,
+//    222 at 5800, both for an all-engine climb of 1151), and each satisfies (1) (its error at
+//    most 15 ft/min, 1.3% of R0, at k 0.076).
 TEST(P2006TPerformance, CeilingNeedsAPowerLapseNoPistonEngineHas) {
   constexpr double kBoundError = 0.02;
   const double h = 1.05 * 12800;

@@ -7,7 +7,8 @@
 -->
 <system name="p2006t-fcs">
   <!-- Re-tuned with trim against the certification figures at the published 95.3 hp (p2006t.xml,
-       Drag): CD0 0.0255 and k 0.047, from the first estimate 0.0241 / 0.0473. -->
+       Drag): first estimate 0.0241 / 0.0473; 0.0255 / 0.047 with the isolated propeller;
+       CD0 0.0235 and k 0.0438 with its installation loss (MTV-21-A-C-F.xml, ct_factor 0.92). -->
   <property value="0.0235"> aero/p2006t/CD0 </property>
   <property value="0.0438"> aero/p2006t/k </property>
   <property value="0.03"> aero/p2006t/Cm0 </property>
