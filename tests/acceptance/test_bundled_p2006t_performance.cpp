@@ -5,13 +5,15 @@
 // sea level, 350 ft/min with one engine out; service ceiling 12,800 ft (100 ft/min).
 // Power is the published 95.3 hp per engine (aircraft/p2006t/Rotax_912S3.xml). All at MTOW (the
 // default loading, CG 18.7% MAC).
-// Five figures are met. The all-engine climb and the service ceiling are not, and the last two
-// tests show from the model's engines and propellers that no drag polar meets them with the others
-// (ClimbFiguresNeedLessThanOneEnginesThrustPower, CeilingNeedsAPowerLapseNoPistonEngineHas).
+// Six figures are met, the two climbs only with the propeller's installation loss (thrust x 0.92,
+// aircraft/p2006t/MTV-21-A-C-F.xml; ClimbFiguresNeedAnInstallationLoss). The service ceiling is
+// not, and the last test shows from the model's engines and propellers that no drag polar meets it
+// with the climbs (CeilingNeedsAPowerLapseNoPistonEngineHas).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -108,13 +110,14 @@ struct FullPower {
 // 1: 5800 rpm, take-off), over `sweep` (sortie trim --sweep=NAME=START:STOP:STEP ..., the last
 // fastest). Per point: the sweep values, the flight-path angle, the left engine's thrust, the
 // weight and the density ratio.
-std::vector<std::pair<std::vector<double>, FullPower>> full_power(double alt_ft, double advance,
-                                                                  bool oei,
-                                                                  const std::string& sweep) {
+// `root` holds aircraft/p2006t (default: the bundled one).
+std::vector<std::pair<std::vector<double>, FullPower>> full_power(
+    double alt_ft, double advance, bool oei, const std::string& sweep,
+    const std::filesystem::path& root = source_dir()) {
   const auto csv = make_temp_dir("p2006t_full_power") / "sweep.csv";
   std::ostringstream c;
   c.precision(10);
-  c << sortie_exe().string() << " trim --root=" << source_dir().string()
+  c << sortie_exe().string() << " trim --root=" << root.string()
     << " --aircraft=p2006t --initfile=cruise_init --mode=full --altitude=" << alt_ft
     << " --spec=aircraft/p2006t/trim-full-power.xml --target=flight-path/gamma-rad=0:1e9"
     << " --target=propulsion/engine/thrust-lbs=0:1e9 --target=inertia/weight-lbs=0:1e9"
@@ -169,6 +172,45 @@ std::string climb_speeds(double sigma) {
   return s.str();
 }
 
+std::string read_text(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const std::filesystem::path kPropeller = "aircraft/p2006t/MTV-21-A-C-F.xml";
+
+// Where the element <tag> starts in XML text, outside comments (npos if nowhere).
+std::size_t find_element(const std::string& text, const std::string& tag) {
+  for (std::size_t at = text.find(tag); at != std::string::npos; at = text.find(tag, at + 1)) {
+    const auto open = text.rfind("<!--", at), close = text.rfind("-->", at);
+    if (open == std::string::npos || (close != std::string::npos && close > open)) return at;
+  }
+  return std::string::npos;
+}
+
+// The model's installation factor: the propeller file's <ct_factor> (NAN if absent).
+double ct_factor() {
+  const std::string text = read_text(source_dir() / kPropeller);
+  const auto at = find_element(text, "<ct_factor>");
+  return at == std::string::npos ? NAN : std::stod(text.substr(at + 11));
+}
+
+// A copy of the bundled aircraft whose propellers are the published tables in free air: the
+// propeller file's <ct_factor> set to 1.
+std::filesystem::path isolated_propeller_root() {
+  const auto root = make_temp_dir("p2006t_isolated");
+  std::filesystem::create_directories(root / "aircraft");
+  std::filesystem::copy(source_dir() / "aircraft/p2006t", root / "aircraft/p2006t",
+                        std::filesystem::copy_options::recursive);
+  std::string text = read_text(root / kPropeller);
+  const auto a = find_element(text, "<ct_factor>"), b = text.find("</ct_factor>", a);
+  if (a != std::string::npos && b != std::string::npos) text.replace(a, b - a, "<ct_factor> 1.0 ");
+  write_file(root / kPropeller, text);
+  return root;
+}
+
 constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
@@ -205,11 +247,9 @@ TEST(P2006TPerformance, Stall47ktFlapsDown) {
   EXPECT_FALSE(trim(0.95 * 47, kSeaLevelFt, 0, landing).converged);
 }
 
-// Known failing: best climb measured 1375 ft/min at 70 KTAS at maximum continuous power (+13.6%;
-// 1451 at take-off power), with the one-engine figure met (356 ft/min). No drag polar meets both
-// climbs with the published engine and propeller: see
-// ClimbFiguresNeedLessThanOneEnginesThrustPower.
-TEST(P2006TPerformance, DISABLED_MaxClimb1210fpmAtSeaLevel) {
+// At maximum continuous power. Measured 1256 ft/min at 70 KTAS (+3.8%; 1326 at take-off power).
+// Met only with the propeller's installation loss: see ClimbFiguresNeedAnInstallationLoss.
+TEST(P2006TPerformance, MaxClimb1210fpmAtSeaLevel) {
   EXPECT_TRUE(climbs(0.95 * 1210, kSeaLevelFt, ""));
   EXPECT_FALSE(climbs(1.05 * 1210, kSeaLevelFt, ""));
 }
@@ -224,43 +264,68 @@ TEST(P2006TPerformance, SingleEngineClimb350fpm) {
 }
 
 // Service ceiling: the altitude where the best climb is 100 ft/min.
-// Known failing: best climb measured 526 ft/min at 12,800 ft (565 at 12,160, 493 at 13,440; 100
-// ft/min at about 20,000 ft), at maximum continuous power. 100 ft/min at 12,800 ft is not
-// consistent with the climb figures for a normally aspirated engine: see
+// Known failing: best climb measured 473 ft/min at 12,800 ft (510 at 12,160, 437 at 13,440; 100
+// ft/min at about 19,200 ft over 70-100 KEAS), at maximum continuous power. 100 ft/min at 12,800 ft
+// is not consistent with the climb figures for a normally aspirated engine: see
 // CeilingNeedsAPowerLapseNoPistonEngineHas.
 TEST(P2006TPerformance, DISABLED_ServiceCeiling12800ft) {
   EXPECT_TRUE(climbs(100, 0.95 * 12800, ""));
   EXPECT_FALSE(climbs(100, 1.05 * 12800, ""));
 }
 
-// Why the two climb figures cannot both be met, whatever the drag polar. Both are best climbs over
-// the same speeds (70-100 kt) with the same polar; at each speed V the all-engine climb exceeds
-// the one-engine-out climb by one engine's thrust power over the weight, x(V) = T V / W, plus the
-// drag of flying on one engine, d(V) >= 0 (rudder, sideslip, aileron, the feathered propeller).
-// So, with V_oei the best one-engine-out speed,
+// Why the two climb figures need an installation loss on the published propeller. Both are best
+// climbs over the same speeds (70-100 kt) with the same polar; at each speed V the all-engine
+// climb exceeds the one-engine-out climb by one engine's thrust power over the weight,
+// x(V) = T V / W, plus the drag of flying on one engine, d(V) >= 0 (rudder, sideslip, aileron,
+// the feathered propeller). So, with V_oei the best one-engine-out speed,
 //   best(all) - best(one out) >= all(V_oei) - one_out(V_oei) = x(V_oei) + d(V_oei) >= min_V x(V),
-// while within 5% the figures allow at most 1.05 x 1210 - 0.95 x 350 = 938 ft/min. The published
-// engine (95.3 hp) and propeller (efficiency 0.826) give 948 ft/min at maximum continuous power
-// (5516 rpm) and 988 at take-off power (5800 rpm) -- more power only widens the gap -- and the
-// model's one-engine-out drag adds about 70 ft/min. Measured: min x 948 / 988 ft/min.
-TEST(P2006TPerformance, ClimbFiguresNeedLessThanOneEnginesThrustPower) {
-  const double allowed = 1.05 * 1210 - 0.95 * 350;
+// while within 5% the figures allow at most 1.05 x 1210 - 0.95 x 350 = 938 ft/min.
+// 1. The published engine (95.3 hp) and propeller tables in free air (isolated, <ct_factor> 1;
+//    efficiency 0.826) give min x 948 ft/min at maximum continuous power (5516 rpm) and 988 at
+//    take-off power (5800 rpm): with them no drag polar meets both climbs.
+// 2. The model installs the propeller with <ct_factor> f (0.92, aircraft/p2006t/MTV-21-A-C-F.xml:
+//    nacelle blockage and slipstream scrubbing), which scales the thrust alone (cp_factor 1: the
+//    governor, rpm and power are the isolated propeller's): x = f x isolated (within 0.5%: the
+//    climb angle, and so the flow through the disk, differ), min x 872 / 909 ft/min, and the
+//    model's gap best(all) - best(one out) at 5516 rpm lies in the figures' band, 782-938
+//    ft/min (measured 919).
+TEST(P2006TPerformance, ClimbFiguresNeedAnInstallationLoss) {
+  const double allowed = 1.05 * 1210 - 0.95 * 350, least = 0.95 * 1210 - 1.05 * 350;
+  const double f = ct_factor();
+  ASSERT_TRUE(f > 0.0 && f < 1.0) << "no installation loss in " << kPropeller;
+  const auto isolated = isolated_propeller_root();
   for (double advance : {0.8, 1.0}) {
+    const auto iso = full_power(kSeaLevelFt, advance, false, climb_speeds(1.0), isolated);
     const auto all = full_power(kSeaLevelFt, advance, false, climb_speeds(1.0));
     const auto out = full_power(kSeaLevelFt, advance, true, climb_speeds(1.0));
+    ASSERT_EQ(iso.size(), 7u);
     ASSERT_EQ(all.size(), 7u);
     ASSERT_EQ(out.size(), 7u);
-    double x_min = kInf;
+    double x_iso_min = kInf, x_min = kInf, best_all = -kInf, best_out = -kInf;
     for (std::size_t i = 0; i < all.size(); ++i) {
-      const FullPower &a = all[i].second, &o = out[i].second;
-      ASSERT_TRUE(a.converged && o.converged) << "advance " << advance << " vt " << a.vt_fps;
+      const FullPower &s = iso[i].second, &a = all[i].second, &o = out[i].second;
+      ASSERT_TRUE(s.converged && a.converged && o.converged)
+          << "advance " << advance << " vt " << a.vt_fps;
+      x_iso_min = std::min(x_iso_min, s.thrust_power_fpm());
       const double x = a.thrust_power_fpm();
       x_min = std::min(x_min, x);
+      best_all = std::max(best_all, a.roc_fpm());
+      best_out = std::max(best_out, o.roc_fpm());
+      // 2. The installation factor scales the thrust.
+      EXPECT_NEAR(a.thrust_lbs, f * s.thrust_lbs, 5e-3 * a.thrust_lbs) << "vt " << a.vt_fps;
       // The live engine gives the same thrust in both cases; the rest is the one-out drag.
       EXPECT_NEAR(o.thrust_lbs, a.thrust_lbs, 1e-3 * a.thrust_lbs);
       EXPECT_GE(a.roc_fpm() - o.roc_fpm() - x, 0.0) << "vt " << a.vt_fps;
     }
-    EXPECT_GT(x_min, allowed) << "advance " << advance;
+    // 1. Isolated: the climbs are inconsistent.
+    EXPECT_GT(x_iso_min, allowed) << "advance " << advance;
+    // 2. Installed: below the bound, and at maximum continuous power (the climb figures' power)
+    // the model's own gap within the figures' band.
+    EXPECT_LT(x_min, allowed) << "advance " << advance;
+    if (advance == 0.8) {
+      EXPECT_LT(best_all - best_out, allowed);
+      EXPECT_GT(best_all - best_out, least);
+    }
   }
 }
 
@@ -268,8 +333,8 @@ TEST(P2006TPerformance, ClimbFiguresNeedLessThanOneEnginesThrustPower) {
 // At one weight the drag is a function of CL (the polar, trim drag included), so at altitude, at
 // the same equivalent airspeed V_e, the power required is sea level's over sqrt(sigma). With
 // lapse the ratio of an engine's thrust power there to sea level's at the same V_e (its minimum
-// over the climb speeds), x_max the largest sea-level x(V) of the test above and R0 the best
-// sea-level climb, the best climb at altitude h is at least (taken at R0's speed)
+// over the climb speeds), x_max the largest sea-level x(V) of the test above (installed) and R0
+// the best sea-level climb, the best climb at altitude h is at least (taken at R0's speed)
 //   R(h) >= R0 / sqrt(sigma) - 2 x_max (1 / sqrt(sigma) - lapse).                        (1)
 // (1) is not exact: a steep climb carries less of the weight on the wing (L = W cos gamma), and
 // the engines' thrust moment changes the trim drag; the model's trims put its error within 2% of
@@ -277,13 +342,13 @@ TEST(P2006TPerformance, ClimbFiguresNeedLessThanOneEnginesThrustPower) {
 // 1. With the model's engines: R(13,440 ft), 5% above the 12,800 ft figure, grows with R0, and
 //    the climb figures within 5% with the test above put R0 >= 0.95 x 350 + x_min (and >=
 //    0.95 x 1210); so the ceiling is above 13,440 ft whenever (1) there, less its error, exceeds
-//    100 ft/min. Measured at 5516 rpm: sigma 0.662, lapse 0.584, x_min 948, x_max 953:
-//    R >= 0.98 x 1280.6 x 1.229 - 2 x 953 x (1.229 - 0.584) = 313 ft/min (at 5800 rpm: lapse
-//    0.581, x 988-992, 305 ft/min). From the all-engine figure alone (R0 = 1149.5) the bound is
-//    155 ft/min at 5516 rpm and 99 at 5800.
-// 2. Whatever the engine (x nearly the same at all climb speeds, as here: 948-953): a ceiling
-//    below 13,440 ft needs R(h) < 100, i.e. with (1) and x <= R0 - R_oei (above), R0 <= 1270.5,
-//    R_oei >= 332.5 (the climb figures within 5%):
+//    100 ft/min. Measured at 5516 rpm: sigma 0.662, lapse 0.584, x_min 872, x_max 877:
+//    R >= 0.98 x 1204.8 x 1.229 - 2 x 877 x (1.229 - 0.584) = 320 ft/min (at 5800 rpm: lapse
+//    0.581, x 909-913, 313 ft/min). From the all-engine figure alone (R0 = 1149.5) the bound is
+//    253 ft/min at 5516 rpm and 202 at 5800.
+// 2. Whatever the engine and its installation (x nearly the same at all climb speeds, as here:
+//    872-877): a ceiling below 13,440 ft needs R(h) < 100, i.e. with (1) and x <= R0 - R_oei
+//    (above), R0 <= 1270.5, R_oei >= 332.5 (the climb figures within 5%):
 //      lapse < 1/sqrt(sigma) - (R0/sqrt(sigma) - 100) / (2 (R0 - R_oei))
 //            <= 1.229 - (1.229 x 1270.5 - 100) / (2 x 938) = 0.450,
 //    where the model keeps 0.58 (JSBSim's piston model: the air flow follows the density, the
@@ -292,12 +357,11 @@ TEST(P2006TPerformance, ClimbFiguresNeedLessThanOneEnginesThrustPower) {
 //    (Gagg-Ferrar 1.132 sigma - 0.132 = 0.62). 0.45 would take friction of about 45% of the
 //    indicated power at full throttle (the model's, JSBSim's FMEP: 21%), which would also leave
 //    less than 75% power at 7000 ft for the cruise figure (campaigns/p2006t_feasibility.py).
-// 3. Directly on the model (its engines and propellers), over drag polars CD0 0.020-0.036, k
-//    0.036-0.076: every polar whose all-engine climb is within 5% of 1210 ft/min still climbs at
-//    100 ft/min or more at 13,440 ft (measured: at least 194 ft/min at 5516 rpm, 161 at 5800, for
-//    all-engine climbs of 1172 and 1190), and each satisfies (1) (its error at most 19 ft/min,
-//    1.5% of R0, at k 0.076). This part (not the test above) also holds with a 10% installation
-//    loss (the propeller's thrust x 0.9, <ct_factor>; tried by hand).
+// 3. Directly on the model (its engines and installed propellers), over drag polars CD0
+//    0.020-0.036, k 0.036-0.076: every polar whose all-engine climb is within 5% of 1210 ft/min
+//    still climbs at 100 ft/min or more at 13,440 ft (measured: at least 282 ft/min at 5516 rpm,
+//    222 at 5800, both for an all-engine climb of 1151), and each satisfies (1) (its error at
+//    most 15 ft/min, 1.3% of R0, at k 0.076).
 TEST(P2006TPerformance, CeilingNeedsAPowerLapseNoPistonEngineHas) {
   constexpr double kBoundError = 0.02;
   const double h = 1.05 * 12800;
