@@ -14,6 +14,7 @@
 #include "cli/trim_sweep.h"
 #include "libfdm/parse/element.h"
 #include "libfdm/sim/simulation.h"
+#include "trim/simple_trim.h"
 #include "trim/spec_xml.h"
 
 namespace sortie::cli {
@@ -36,7 +37,9 @@ struct TrimArgs {
   std::optional<double> vt, altitude, turn_rate, pitch_rate;
   std::vector<SweepAxis> sweep;
   bool json = false, verbose = false, help = false;
-  std::string command_line;  // for the HDF5 sweep's attributes
+  bool mode_given = false, nlf_given = false;
+  std::optional<int> jsbsim_mode;  // the trim mode a --script asked for
+  std::string command_line;        // for the HDF5 sweep's attributes
 };
 
 std::optional<std::string> opt(const std::string& a, const char* key) {
@@ -72,13 +75,15 @@ TrimArgs parse(const std::vector<std::string>& args) {
       t.run.initfile = *v;
     else if ((v = opt(a, "--script")))
       t.run.script = *v;
-    else if ((v = opt(a, "--mode")))
+    else if ((v = opt(a, "--mode"))) {
       t.mode = *v;
-    else if ((v = opt(a, "--spec")))
+      t.mode_given = true;
+    } else if ((v = opt(a, "--spec")))
       t.spec_file = *v;
-    else if ((v = opt(a, "--nlf")))
+    else if ((v = opt(a, "--nlf"))) {
       t.nlf = num(*v, "--nlf");
-    else if ((v = opt(a, "--vt")))
+      t.nlf_given = true;
+    } else if ((v = opt(a, "--vt")))
       t.vt = num(*v, "--vt");
     else if ((v = opt(a, "--altitude")))
       t.altitude = num(*v, "--altitude");
@@ -152,6 +157,8 @@ trim::TrimSpec build_spec(const TrimArgs& a, const Model& m, const State& base) 
     Element el = parse_xml_file(a.run.root / a.spec_file);
     if (el.name != "trim") el.fail("expected a <trim> element");
     s = trim::parse_trim_element(el, m, base);
+  } else if (a.jsbsim_mode) {
+    s = trim::jsbsim_preset(m, base, *a.jsbsim_mode, a.nlf);
   } else {
     s = trim::preset(m, base, a.mode, a.nlf);
   }
@@ -225,12 +232,46 @@ std::string command_line(const std::vector<std::string>& args) {
   return s;
 }
 
+// The state the trim starts from. With --script: JSBSim's scripts start the engines and set
+// controls in events before they ask for a trim (simulation/do_simple_trim), so the script's
+// frames run up to its first trim request and the trim starts there, from the initial
+// conditions as JSBSim's FGTrim does, in the request's mode (JSBSim's preset of that mode:
+// jsbsim_preset) and load factor unless --mode,
+// --nlf or --spec say otherwise. A script that never asks is trimmed at its initial conditions.
+void prepare(Simulation& sim, TrimArgs& a) {
+  sim.run_ic();
+  if (a.run.script.empty()) return;
+  const Simulation::Snapshot start = sim.snapshot();
+  std::optional<std::pair<int, double>> request;
+  sim.on_trim = [&request](Simulation&, int mode, double nlf) {
+    if (!request) request = std::pair{mode, nlf};
+    return std::string();
+  };
+  while (!request && sim.step()) {
+  }
+  sim.on_trim = nullptr;
+  if (!request) {
+    sim.restore(start);
+    return;
+  }
+  sim.state() = sim.initial_condition_state();
+  if (!a.mode_given && a.spec_file.empty()) {
+    const char* name = trim::jsbsim_mode_name(request->first);
+    if (!name)
+      throw std::invalid_argument("the script asks for JSBSim trim mode " +
+                                  std::to_string(request->first) + ", which has no preset");
+    a.mode = name;
+    a.jsbsim_mode = request->first;
+  }
+  if (!a.nlf_given) a.nlf = request->second;
+}
+
 }  // namespace
 
 TrimRun trim_from_args(const std::vector<std::string>& args) {
   TrimArgs a = parse(args);
   Simulation sim = Simulation::load(a.run);
-  sim.run_ic();
+  prepare(sim, a);
   trim::TrimSpec spec = build_spec(a, sim.model(), sim.state());
   trim::TrimResult r = trim::solve(sim.model(), sim.state(), spec);
   return TrimRun{std::move(sim), std::move(spec), std::move(r)};
@@ -242,7 +283,7 @@ int trim_command(const std::vector<std::string>& args) {
     if (a.help) return usage(), 0;
     a.command_line = command_line(args);
     Simulation sim = Simulation::load(a.run);
-    sim.run_ic();
+    prepare(sim, a);
     trim::TrimSpec spec = build_spec(a, sim.model(), sim.state());
     if (!a.sweep.empty()) return trim_sweep(a, sim, spec);
     std::ostream& log = a.json ? std::cerr : std::cout;

@@ -17,6 +17,7 @@
 #include "libfdm/sim/dynamics.h"
 #include "libfdm/sim/simulation.h"
 #include "tests/support/deck.h"
+#include "tests/support/reference.h"
 #include "trim/trim.h"
 
 namespace sortie::test {
@@ -113,11 +114,37 @@ void check_nlopt_trim(const Case& c) {
   expect_near_jsbsim("NLopt", ours, jsbsim_trim(c));
 }
 
+// `sortie trim --script`: the script's frames run up to its trim request (the engines started
+// by its first event), then the NLopt trim in the requested mode; read from --json.
+void check_cli_trim(const Case& c) {
+  const fs::path root = reference_dir() / "jsbsim";
+  const auto r = run_command(sortie_exe().string() + " trim --root=" + root.string() +
+                                 " --script=scripts/" + c.script + ".xml --json 2>/dev/null",
+                             root);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  auto value = [&](const std::string& name) {
+    const auto at = r.output.find("\"" + name + "\": ");
+    EXPECT_NE(at, std::string::npos) << name << " in " << r.output;
+    return at == std::string::npos ? NAN : std::stod(r.output.substr(at + name.size() + 4));
+  };
+  const Trimmed ours{0.0, value("alpha") * kRadToDeg, value("theta") * kRadToDeg,
+                     value("fcs/throttle-cmd-norm"), NAN};
+  const Trimmed jsb = jsbsim_trim(c);
+  std::printf("sortie trim --script: d_alpha %.2e deg, d_theta %.2e deg, d_throttle %.2e\n",
+              ours.alpha_deg - jsb.alpha_deg, ours.theta_deg - jsb.theta_deg,
+              ours.throttle - jsb.throttle);
+  EXPECT_NEAR(ours.alpha_deg, jsb.alpha_deg, kAngleTolDeg) << "alpha [deg]";
+  EXPECT_NEAR(ours.theta_deg, jsb.theta_deg, kAngleTolDeg) << "theta [deg]";
+  EXPECT_NEAR(ours.throttle, jsb.throttle, kThrottleTol) << "throttle";
+}
+
 const Case kCruise{"737_cruise", 1, false};
 const Case kTurn{"737_cruise_steady_turn_linearize", 5, true};
 
 TEST(TrimJsbsimParity, B737CruiseDoSimpleTrim) { check_script_trim(kCruise); }
 TEST(TrimJsbsimParity, B737CruiseNlopt) { check_nlopt_trim(kCruise); }
+TEST(TrimJsbsimParity, B737CruiseCliScript) { check_cli_trim(kCruise); }
+TEST(TrimJsbsimParity, B737SteadyTurnCliScript) { check_cli_trim(kTurn); }
 TEST(TrimJsbsimParity, B737SteadyTurnDoSimpleTrim) { check_script_trim(kTurn); }
 TEST(TrimJsbsimParity, B737SteadyTurnNlopt) { check_nlopt_trim(kTurn); }
 
