@@ -1,6 +1,7 @@
 // Propulsion state set-up, reset, property commands and publication.
 #include <cmath>
 
+#include "libfdm/model/atmosphere.h"
 #include "libfdm/sim/propulsion_parts.h"
 #include "libfdm/sim/propulsion_run.h"
 #include "libfdm/sim/stage.h"
@@ -41,8 +42,17 @@ void reset_engine(const EngineModel& e, EngineState& es, const EngineInputs& in,
   const EngineState keep = es;
   es = EngineState{};
   thruster_reset(e.thruster, es.thruster);
+  // JSBSim's FGPiston calls ResetToIC from its constructor, while FGPropulsion's inputs still
+  // hold the atmosphere FGFDMExec::Allocate initialised: the standard day at sea level, not the
+  // IC altitude. The manifold pressure starts there and lags (1 s) towards its target; without
+  // it c1723's spin-up thrust is 6e-5 low (against JSBSim's fbx-prop-lbs, 0.3 to 2 s).
+  EngineInputs piston_in = in;
+  if (first) {
+    piston_in.pressure = atmo::kStdSlPressurePsf;
+    piston_in.temperature = atmo::kStdSlTemperatureR;
+  }
   if (e.type == EngineType::kPiston)
-    piston_reset(e, es, in);
+    piston_reset(e, es, piston_in);
   else if (e.type == EngineType::kRocket)
     rocket_reset(e, es);
   else if (e.type == EngineType::kTurboprop)
