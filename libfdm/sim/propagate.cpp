@@ -124,6 +124,7 @@ void integrate_rk4(const Model& m, State& s) {
 }  // namespace
 
 void initialize_history(State& s) { s.history.past.fill(s.xdot); }
+void initialize_history(State& s, const EomDerivative& past) { s.history.past.fill(past); }
 
 bool integrate(const Model& m, State& s, std::string& error) {
   const double dt = s.integration_suspended ? 0.0 : s.dt;

@@ -24,8 +24,10 @@ enum class Integrator {
   kCvode = 11,
 };
 
-// Fill the multistep history with the current derivative (JSBSim's InitializeDerivatives).
+// Fill the multistep history with the current derivative, or with `past` (JSBSim's
+// InitializeDerivatives).
 void initialize_history(State& s);
+void initialize_history(State& s, const EomDerivative& past);
 
 // Advance s.x by s.dt using s.xdot and the history (does not re-evaluate the model, except for
 // RK4). Returns false when a selected integrator is unknown.

@@ -198,6 +198,11 @@ void Simulation::run_ic() {
   apply_initial_conditions(m, ic_, state_);
   state_.v[m.s.sim_time] = state_.t;
   evaluate(m, state_);
+  // FGFDMExec::RunIC runs the models twice; Propagate's inputs hold the accelerations of the
+  // first pass (loaded before the second computes its own), and InitializeDerivatives fills the
+  // multistep integrators' past with those. They differ when the first friction solve started
+  // from zero multipliers: c1723's theta at 0.1 s was 0.5% off without this.
+  const EomDerivative first_pass = state_.xdot;
   for (auto& w : writers_) w.open();
   evaluate(m, state_);
   for (auto& w : writers_) w.frame(state_.t, state_.v.data(), state_.rng);
@@ -205,7 +210,7 @@ void Simulation::run_ic() {
   for (std::size_t n = 0; n < m.propulsion.engines.size(); ++n)
     if (ic_.engine_running(static_cast<unsigned>(n)))
       propulsion_init_running(m, state_, static_cast<int>(n));
-  initialize_history(state_);
+  initialize_history(state_, first_pass);
   state_.integration_suspended = false;
 }
 
