@@ -78,8 +78,9 @@ void publish_airspeeds(double mach, double p_psf, double t_r, double qbar, const
   v[k.tat_c] = (d.total_temperature_r - 491.67) / 1.8;
 }
 
-double standard_gravity_fps2(const Planet& p) {
-  return p.gm_ft3_s2 / (p.semimajor_ft * p.semimajor_ft);
-}
+// The load factors' reference (FGAuxiliary's in.StandardGravity): the standard 9.80665 m/s^2,
+// whatever the planet. JSBSim's n-pilot-z-norm over a-pilot-z-ft_sec2 in c1723's output is
+// 1/32.17404855643 to 13 digits, where GM/a^2 of the WGS84 Earth would be 32.1466.
+double standard_gravity_fps2(const Planet& /*p*/) { return 9.80665 / 0.3048; }
 
 }  // namespace sortie
