@@ -16,7 +16,10 @@ inline constexpr double kHpToFtLbSec = 550.0;
 inline constexpr double kPsfToPa = 47.88;
 inline constexpr double kPsfToInHg = 0.014138;
 inline constexpr double kInHgToPa = 3386.38;
-inline constexpr double kIn3ToM3 = 1.638706e-5;
+// JSBSim's in3tom3 = inchtoft^3 / m3toft3 (1.6387064e-5, exact); the 1.638706e-5 of older
+// releases made c1723's fuel flow 2.44e-7 low while cranking, and the power after start.
+inline constexpr double kIn3ToM3 =
+    (1.0 / 12.0) * (1.0 / 12.0) * (1.0 / 12.0) / (1.0 / (0.3048 * 0.3048 * 0.3048));
 inline constexpr double kFtToM = 0.3048;
 
 inline double rankine_to_kelvin(double r) { return r / 1.8; }

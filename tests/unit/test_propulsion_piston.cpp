@@ -75,7 +75,7 @@ TEST(PropulsionPiston, PowerMatchesHandCalculation) {
   // Hand calculation (FGPiston: doMAP, doAirFlow, doFuelFlow, doEnginePower).
   const double p_amb = 2116.22 * 47.88, T = 518.67 / 1.8, rpm = 2000.0;
   const double stroke = 4.375, max_rpm = 2700.0, idle_rpm = 550.0;
-  const double disp = 320.0 * 1.638706e-5, ve0 = 0.85, cr = 8.5;
+  const double disp = 320.0 * 0.0254 * 0.0254 * 0.0254, ve0 = 0.85, cr = 8.5;  // [m^3]
   const double max_map = 28.5 * 3386.38, min_map = 10.0 * 3386.38, std_p = 101320.73;
   const double ze_rated = 100.0 / (max_rpm * stroke / 360);
   const double z_airbox = std_p * ze_rated / max_map - ze_rated;
