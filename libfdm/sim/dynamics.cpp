@@ -20,8 +20,8 @@ namespace sortie {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-constexpr double kSlugToLb = 32.174049;  // JSBSim's slugtolb
-constexpr double kFpsToKts = 1.0 / 1.68781;
+constexpr double kSlugToLb = 32.174049;                         // JSBSim's slugtolb
+constexpr double kFpsToKts = 1.0 / (1852.0 / (3600 * 0.3048));  // JSBSim's fpstokts
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;

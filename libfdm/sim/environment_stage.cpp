@@ -8,6 +8,10 @@ namespace sortie {
 
 namespace {
 
+// JSBSim's fpstokts, 1 / (1852 / (3600 fttom)): c1723's vc-kts is 8.47e-8 below JSBSim's with
+// 1 / 1.68781 where every other airspeed column agrees to 1e-12.
+constexpr double kFpsToKts = 1.0 / (1852.0 / (3600 * 0.3048));
+
 // atmosphere/override/* written by the model's own functions (evaluated here, first).
 void apply_atmosphere_overrides(const Model& m, State& s, AtmosphereInputs& in) {
   using A = Model::AtmosphereOverride;
@@ -70,9 +74,9 @@ void publish_airspeeds(double mach, double p_psf, double t_r, double qbar, const
                        std::vector<double>& v) {
   const AirData d = air_data(mach, qbar, p_psf, t_r);
   v[k.vc_fps] = d.vcas_fps;
-  v[k.vc_kts] = d.vcas_fps / 1.68781;
+  v[k.vc_kts] = d.vcas_fps * kFpsToKts;
   v[k.ve_fps] = d.veas_fps;
-  v[k.ve_kts] = d.veas_fps / 1.68781;
+  v[k.ve_kts] = d.veas_fps * kFpsToKts;
   v[k.pt_psf] = d.total_pressure_psf;
   v[k.tat_r] = d.total_temperature_r;
   v[k.tat_c] = (d.total_temperature_r - 491.67) / 1.8;
