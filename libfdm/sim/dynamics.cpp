@@ -208,28 +208,47 @@ void auxiliary(const Model& m, const Frames& f, State& s, Frames& out) {
   set3(v, k.n_pilot_x, k.n_pilot_y, k.n_pilot_z, a_pilot / g0);
 }
 
+// Weight, moment about the structural origin and the tanks' inertia (FGMassBalance::Run's sums).
+struct MassTotals {
+  EmptyMass e;
+  double weight = 0.0;
+  Vector3d moment = Vector3d::Zero();
+  Matrix3d J_tanks = Matrix3d::Zero();
+};
+
+MassTotals mass_totals(const Model& m, State& s) {
+  const CoreSlots& k = m.s;
+  auto& v = s.v;
+  const MassBalance& mb = m.mass;
+  MassTotals t{empty_mass(mb, v.data())};  // dispersed numbers read their slots
+  t.weight = t.e.weight_lbs;
+  t.moment = t.e.weight_lbs * t.e.cg_in;
+  for (const auto& pm : mb.point_masses) {
+    t.weight += v[pm.weight];
+    t.moment += v[pm.weight] * get3(v, pm.x, pm.y, pm.z);
+  }
+  // Tanks (FGPropulsion): their inertia about the CG of the previous evaluation, as JSBSim.
+  if (!m.propulsion.tanks.empty()) {
+    ensure_propulsion_state(m, s);
+    double tank_weight = 0.0;
+    Vector3d tank_moment = Vector3d::Zero();
+    propulsion_tank_mass(m, s, get3(v, k.cg_x, k.cg_y, k.cg_z), tank_weight, tank_moment,
+                         t.J_tanks);
+    t.weight += tank_weight;
+    t.moment += tank_moment;
+  }
+  return t;
+}
+
 void mass_properties(const Model& m, State& s, Matrix3d& J) {
   const CoreSlots& k = m.s;
   auto& v = s.v;
   const MassBalance& mb = m.mass;
-  const EmptyMass e = empty_mass(mb, v.data());  // dispersed numbers read their slots
-  double weight = e.weight_lbs;
-  Vector3d moment = e.weight_lbs * e.cg_in;
-  for (const auto& pm : mb.point_masses) {
-    weight += v[pm.weight];
-    moment += v[pm.weight] * get3(v, pm.x, pm.y, pm.z);
-  }
-  // Tanks (FGPropulsion): their inertia about the CG of the previous evaluation, as JSBSim.
-  double tank_weight = 0.0;
-  Vector3d tank_moment = Vector3d::Zero();
-  Matrix3d J_tanks = Matrix3d::Zero();
-  if (!m.propulsion.tanks.empty()) {
-    ensure_propulsion_state(m, s);
-    propulsion_tank_mass(m, s, get3(v, k.cg_x, k.cg_y, k.cg_z), tank_weight, tank_moment, J_tanks);
-  }
-  weight += tank_weight;
-  moment += tank_moment;
-  const Vector3d cg = moment / weight;
+  const MassTotals t = mass_totals(m, s);
+  const EmptyMass& e = t.e;
+  const double weight = t.weight;
+  const Matrix3d& J_tanks = t.J_tanks;
+  const Vector3d cg = t.moment / weight;
   auto parallel_axis = [&](double mass_slug, const Vector3d& r_in) {
     const Vector3d d = structural_to_body(r_in, cg);
     const Vector3d sd = mass_slug * d;
@@ -468,6 +487,23 @@ void publish_kinematics(const Model& m, State& s) {
   const Frames f = compute_frames(m, s);
   publish_position(m, f, s);
   publish_attitude_and_velocity(m, f, s);
+}
+
+void follow_cg_on_ground(const Model& m, State& s) {
+  const CoreSlots& k = m.s;
+  const MassTotals t = mass_totals(m, s);
+  const Vector3d cg = t.moment / t.weight;
+  if (!s.last_cg_set) {
+    s.last_cg_in = cg;
+    s.last_cg_set = true;
+    return;
+  }
+  const Vector3d d = cg - s.last_cg_in;
+  s.last_cg_in = cg;
+  if (s.v[k.gear_wow] == 0.0 && s.v[k.hold_down] == 0.0) return;
+  // vDeltaXYZcgBody: the old CG from the new one, body axes [ft].
+  const Vector3d delta(d[0] / 12.0, -d[1] / 12.0, d[2] / 12.0);
+  s.x.r_eci -= quat_to_matrix(s.x.q_i2b).transpose() * delta;
 }
 
 void evaluate(const Model& m, State& s, Discrete mode) {

@@ -15,6 +15,11 @@ namespace sortie {
 // extra evaluations within a frame (RK4 substeps, Jacobians) hold them; trim settles them.
 void evaluate(const Model& m, State& s, Discrete mode = Discrete::kAdvance);
 
+// JSBSim's FGMassBalance::NudgeBodyLocation: while a gear touches the ground (or the vehicle is
+// held down) the integrated point follows the CG as fuel burns, so that the structure stays where
+// it is. Once per frame, after the integration and before the frame's evaluation.
+void follow_cg_on_ground(const Model& m, State& s);
+
 // The kinematic part alone (position, attitude and velocity properties from s.x).
 void publish_kinematics(const Model& m, State& s);
 

@@ -195,6 +195,7 @@ void Simulation::restore(const Snapshot& snap) {
 void Simulation::run_ic() {
   const Model& m = *model_;
   state_.integration_suspended = true;
+  state_.last_cg_set = false;  // FGMassBalance::InitModel
   apply_initial_conditions(m, ic_, state_);
   state_.v[m.s.sim_time] = state_.t;
   evaluate(m, state_);
@@ -292,6 +293,7 @@ bool Simulation::step() {
     message_ = error + " at t = " + std::to_string(s.t) + " s";
     return false;
   }
+  follow_cg_on_ground(m, s);
   evaluate(m, s);
   for (auto& w : writers_) w.frame(s.t, s.v.data(), s.rng);
   if (!check_finite()) return false;

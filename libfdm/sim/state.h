@@ -70,6 +70,9 @@ struct State {
   AtmosphereConfig atmosphere = make_atmosphere_config();
   double kinematic_viscosity = 0.0;  // [ft^2/s], for aero/Re
   double vapor_mass_fraction = 0.0;  // [kg/kg], carried step to step as JSBSim does
+  // The CG of the last frame (FGMassBalance's vLastXYZcg) [in], unset until the first frame.
+  Eigen::Vector3d last_cg_in = Eigen::Vector3d::Zero();
+  bool last_cg_set = false;
 };
 
 }  // namespace sortie
