@@ -50,13 +50,9 @@ void check_script(const ScriptCase& c) {
 constexpr double kAll = 1e300;
 
 TEST(JsbsimScripts, C1721) { check_script({"c1721", {"reference.csv"}, kAll}); }
-// Known failing: p-rad_sec 0.0069 vs 0.0009 allowed at t = 80.5 s, where the roll-rate PID
-// leaves its 0.174 limit ~0.1 s later than JSBSim's; traced to a heading drift on the ground
-// roll: psi +0.0018 deg at 22 s, built up from 8 s (2e-6 deg there) while theta sits
-// +0.00024 deg high on the struts from 4 s on (cause not found). The spin-up thrust now matches
-// to 3e-9 and every column to 1e-11 up to 0.3 s; the first deviation, ~1e-8 ft/s in w, appears
-// between 0.3 and 0.4 s.
-TEST(JsbsimScripts, DISABLED_C1723) { check_script({"c1723", {"reference.csv"}, 90.0}); }
+// Worst column at 0.20 of its tolerance (p-rad_sec at 3.4 s, the stick-slip when the brakes
+// release); the whole 200 s run is within 0.43 (p-rad_sec at 155.6 s).
+TEST(JsbsimScripts, C1723) { check_script({"c1723", {"reference.csv"}, 90.0}); }
 // The heading hold's lag filter is still settling when the script trims at 1 s; JSBSim runs its
 // FCS twice per trim pass (FGFDMExec::Initialize, then Run), and that history decides the
 // roll-rate peak after the hold engages at 5 s.
