@@ -60,8 +60,8 @@ int main(int argc, char** argv) {
       const double s = run_once(c, frames);
       rates.push_back(static_cast<double>(frames) / s);
     }
-    const double median = rates[rates.size() / 2];
     std::sort(rates.begin(), rates.end());
+    const double median = rates[rates.size() / 2];
     std::printf("%-48s %8ld frames  median %10.0f frames/s  (min %.0f, max %.0f, %zu runs)", c.name,
                 frames, median, rates.front(), rates.back(), rates.size());
     if (jsbsim_rate[ci] > 0.0)
