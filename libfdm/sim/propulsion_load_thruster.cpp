@@ -31,6 +31,7 @@ void load_propeller(const Element& thr, const Element& p, ThrusterModel& t) {
   t.ixx = std::max(p.child_number_in_or("ixx", "SLUG*FT2", 0.0), 1e-06);
   if (p.has_attr("version") && p.attr_number("version") > 1.0) t.sense_multiplier = -1.0;
   t.diameter = std::max(p.child_number_in_or("diameter", "FT", 0.0), 0.001);
+  t.diameter5 = std::pow(t.diameter, 5);
   t.blades = static_cast<int>(p.child_number_in_or("numblades", "", 0.0));
   t.gear_ratio = std::max(p.child_number_in_or("gearratio", "", 1.0), 0.001);
   t.min_pitch = p.child_number_in_or("minpitch", "", 0.0);

@@ -4,6 +4,7 @@
 // FGTank, FGEngine and its engine/thruster classes; units are JSBSim's internal ones unless a
 // member's comment says otherwise.
 #include <Eigen/Dense>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,7 @@ struct ThrusterModel {
   Eigen::Matrix3d pointing_T = Eigen::Matrix3d::Identity();
   // Propeller (FGPropeller).
   double ixx = 0.0, diameter = 0.0, gear_ratio = 1.0;
+  double diameter5 = 0.0;  // diameter^5 (std::pow at load), in the power coefficient
   int blades = 0;
   double min_pitch = 0.0, max_pitch = 0.0, min_rpm = 0.0, max_rpm = 0.0, reverse_pitch = 0.0;
   int constant_speed = 0;
@@ -91,6 +93,11 @@ struct ThrusterState {
   int constant_speed = 0;
   bool feathered = false, reversed = false;
   double reverse_coef = 0.0;
+  // thruster_transform's last matrix and the bit patterns of the angles it was made from: the
+  // three trig pairs are computed again only when an angle changes (three uses per frame).
+  Eigen::Matrix3d T = Eigen::Matrix3d::Identity();
+  std::uint64_t T_pitch_bits = 0, T_yaw_bits = 0;
+  bool T_valid = false;
 };
 
 enum class EngineType { kPiston, kTurbine, kTurboprop, kRocket, kElectric, kBrushlessDC };

@@ -1,5 +1,7 @@
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "libfdm/sim/propulsion_parts.h"
@@ -12,16 +14,21 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 
 // FGForce::UpdateCustomTransformMatrix: thruster axes -> body axes.
-Eigen::Matrix3d thruster_transform(const ThrusterModel& t, const ThrusterState& s) {
+const Eigen::Matrix3d& thruster_transform(const ThrusterModel& t, ThrusterState& s) {
   if (t.pointing) return t.pointing_T;
+  const auto pitch_bits = std::bit_cast<std::uint64_t>(s.pitch_angle);
+  const auto yaw_bits = std::bit_cast<std::uint64_t>(s.yaw_angle);
+  if (s.T_valid && pitch_bits == s.T_pitch_bits && yaw_bits == s.T_yaw_bits) return s.T;
+  s.T_valid = true;
+  s.T_pitch_bits = pitch_bits;
+  s.T_yaw_bits = yaw_bits;
   const double cp = std::cos(s.pitch_angle), sp = std::sin(s.pitch_angle);
   const double cr = std::cos(t.orient[0]), sr = std::sin(t.orient[0]);
   const double cy = std::cos(s.yaw_angle), sy = std::sin(s.yaw_angle);
   const double srsp = sr * sp, crcy = cr * cy, crsy = cr * sy;
-  Eigen::Matrix3d T;
-  T << cp * cy, srsp * cy - crsy, crcy * sp + sr * sy, cp * sy, srsp * sy + crcy,
+  s.T << cp * cy, srsp * cy - crsy, crcy * sp + sr * sy, cp * sy, srsp * sy + crcy,
       crsy * sp - sr * cy, -sp, sr * cp, cr * cp;
-  return T;
+  return s.T;
 }
 
 // FGPropeller::GetPowerRequired [ft*lbf/s]; moves the blade pitch of a constant-speed prop.
@@ -61,7 +68,7 @@ double power_required(const ThrusterModel& t, ThrusterState& s, const EngineInpu
   cp_req *= t.cp_factor;
   if (t.has_cp_mach) cp_req *= t.cp_mach.lookup(s.tip_mach);
   const double rps = std::max(s.rpm / 60.0, 0.01);
-  const double d5 = std::pow(t.diameter, 5);
+  const double d5 = t.diameter5;
   s.power_required = cp_req * rps * rps * rps * d5 * in.density;
   return s.power_required;
 }
