@@ -166,8 +166,10 @@ double gain_f(const FcsComponent& c, FcsFrame& f) {
 }
 double kinematic_f(const FcsComponent& c, FcsFrame& f) { return kinematic_output(c, f); }
 double deadband_f(const FcsComponent& c, FcsFrame& f) { return deadband_output(c, f.v); }
-double angle_f(const FcsComponent& c, FcsFrame& f) { return angle_output(c, f.v); }
-double waypoint_f(const FcsComponent& c, FcsFrame& f) { return waypoint_output(c, *f.sm, f.v); }
+double angle_f(const FcsComponent& c, FcsFrame& f) { return angle_output(c, f.v, f.memo); }
+double waypoint_f(const FcsComponent& c, FcsFrame& f) {
+  return waypoint_output(c, *f.sm, f.v, f.memo);
+}
 double zero_f(const FcsComponent&, FcsFrame&) { return 0.0; }
 
 }  // namespace

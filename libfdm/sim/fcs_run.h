@@ -20,6 +20,7 @@ struct FcsFrame {
   const SystemsModel* sm = nullptr;
   const Model* m = nullptr;   // for the inertial sensors (slots, planet)
   const State* st = nullptr;  // body rates and their derivative (inertial sensors)
+  FcsMemos* memo = nullptr;   // trigonometry of the geometric kinds (none: computed)
   bool trim() const { return mode == Discrete::kSteady; }
   // Filters, PIDs and sensors at their steady state: trim, unless JSBSim's own trim runs them.
   bool steady() const { return trim() && !(st && st->systems.trim_steps); }
@@ -58,8 +59,9 @@ void run_sensor(const FcsComponent& c, FcsFrame& f, double in);  // FGSensor wit
 double inertial_sensor_input(const FcsComponent& c, const FcsFrame& f);
 void run_distributor(const FcsComponent& c, FcsFrame& f);
 void run_linear_actuator(const FcsComponent& c, FcsFrame& f);
-double angle_output(const FcsComponent& c, const double* v);
-double waypoint_output(const FcsComponent& c, const SystemsModel& sm, const double* v);
+double angle_output(const FcsComponent& c, const double* v, FcsMemos* memo = nullptr);
+double waypoint_output(const FcsComponent& c, const SystemsModel& sm, const double* v,
+                       FcsMemos* memo = nullptr);
 
 // Set up SystemsState (and each component's dt and delay length) for a run with frame time
 // `s.dt`; called once after loading, before the first evaluation.

@@ -174,6 +174,19 @@ struct SystemsModel {
   double semimajor = 0.0, semiminor = 0.0;
 };
 
+// The last results of the geometric components' trigonometry and the bit patterns of the
+// angles they came from: the same angle gives the same bits, so a hit changes no result.
+struct FcsMemo {
+  std::uint64_t key = 0;
+  bool valid = false;
+  double r[4] = {0.0, 0.0, 0.0, 0.0};
+};
+struct FcsMemos {
+  FcsMemo wp_source;     // waypoint source latitude: geocentric latitude, its cos and sin, radius
+  FcsMemo wp_target;     // waypoint target latitude: its cos and sin
+  FcsMemo angle_target;  // <angle> target: its cos and sin
+};
+
 struct SystemsState {
   std::vector<double> x;          // component states (see FcsComponent::xs)
   std::vector<int> exec_count;    // per channel: JSBSim's ExecFrameCountSinceLastRun
@@ -183,6 +196,7 @@ struct SystemsState {
   // Set by JSBSim's classic trim: under its trim status filters, PIDs and sensors still step
   // once per FGFDMExec::Run (only actuators, kinematics and delays treat trim specially).
   bool trim_steps = false;
+  FcsMemos memo;
 };
 
 }  // namespace sortie

@@ -109,6 +109,7 @@ void run_systems(const Model& m, State& s, Discrete mode) {
   f.sm = &sm;
   f.m = &m;
   f.st = &s;
+  f.memo = &ss.memo;
   for (std::size_t i = 0; i < sm.channels.size(); ++i) {
     const FcsChannel& ch = sm.channels[i];
     if (ch.execute != kNoProp && v[ch.execute] == 0.0) continue;
