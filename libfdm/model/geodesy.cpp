@@ -4,13 +4,6 @@
 
 namespace sortie {
 
-namespace {
-
-// FGLocation's ellipse terms: ec = b/a, e2 = 1 - ec^2, c = a e2.
-struct Ellipse {
-  double a, ec, ec2, e2, c;
-};
-
 Ellipse ellipse_of(const Planet& p) {
   Ellipse e{};
   e.a = p.semimajor_ft;
@@ -20,6 +13,8 @@ Ellipse ellipse_of(const Planet& p) {
   e.c = e.a * e.e2;
   return e;
 }
+
+namespace {
 
 double rxy_of(const Eigen::Vector3d& r) { return std::sqrt(r.x() * r.x() + r.y() * r.y()); }
 
@@ -49,8 +44,7 @@ double geocentric_latitude(const Eigen::Vector3d& r) {
 // Halley's method", one iteration, arranged as JSBSim arranges it so the round-off matches.
 namespace {
 
-Geodetic fukushima(const Eigen::Vector3d& r, const Planet& p, bool angles) {
-  const Ellipse e = ellipse_of(p);
+Geodetic fukushima(const Eigen::Vector3d& r, const Ellipse& e, bool angles) {
   const double rxy = rxy_of(r);
   const double s0 = std::fabs(r.z());
   const double zc = e.ec * s0;
@@ -95,11 +89,15 @@ Geodetic fukushima(const Eigen::Vector3d& r, const Planet& p, bool angles) {
 }  // namespace
 
 Geodetic ecef_to_geodetic(const Eigen::Vector3d& r, const Planet& p) {
-  return fukushima(r, p, true);
+  return fukushima(r, ellipse_of(p), true);
 }
 
 Geodetic ecef_to_geodetic_no_angles(const Eigen::Vector3d& r, const Planet& p) {
-  return fukushima(r, p, false);
+  return fukushima(r, ellipse_of(p), false);
+}
+
+Geodetic ecef_to_geodetic_no_angles(const Eigen::Vector3d& r, const Ellipse& e) {
+  return fukushima(r, e, false);
 }
 
 Eigen::Vector3d geocentric_to_ecef(double lat_gc_rad, double lon_rad, double radius_ft) {

@@ -22,6 +22,13 @@ Geodetic ecef_to_geodetic(const Eigen::Vector3d& r_ecef_ft, const Planet& p);
 // The same without the angles themselves (lat_rad and lon_rad stay 0): the height and the sines
 // and cosines only, for callers that need the local vertical (ground contacts).
 Geodetic ecef_to_geodetic_no_angles(const Eigen::Vector3d& r_ecef_ft, const Planet& p);
+// FGLocation's ellipse terms of a planet (ec = b/a, e2 = 1 - ec^2, c = a e2), worked out once
+// for converting many points (the ground contacts of a frame): same results as with the Planet.
+struct Ellipse {
+  double a, ec, ec2, e2, c;
+};
+Ellipse ellipse_of(const Planet& p);
+Geodetic ecef_to_geodetic_no_angles(const Eigen::Vector3d& r_ecef_ft, const Ellipse& e);
 double geocentric_latitude(const Eigen::Vector3d& r_ecef_ft);  // [rad]
 double ecef_longitude(const Eigen::Vector3d& r_ecef_ft);       // [rad], 0 on the polar axis
 // ECEF position from geocentric latitude, longitude and radius (JSBSim's FGLocation(lon,lat,r)).

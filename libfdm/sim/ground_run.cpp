@@ -30,6 +30,7 @@ struct GearInputs {
   bool trim = false;
   double fcs_gear_pos = 1.0;
   double brake[4] = {0.0, 0.0, 0.0, 0.0};  // by BrakeGroup
+  Ellipse ellipse{};                       // the planet's, for each contact's terrain height
 };
 
 // The contact geometry once it touches the ground.
@@ -154,9 +155,9 @@ void register_friction(const Contact& g, const std::vector<double>& v, const Tou
 
 // Height of the point above the terrain along the local vertical and the terrain's normal
 // (JSBSim's default ground callback: a flat ellipsoid-parallel terrain), ECEF.
-double terrain_height(const Model& m, const std::vector<double>& v, const Vector3d& r_ecef,
-                      Vector3d& normal) {
-  const Geodetic geo = ecef_to_geodetic_no_angles(r_ecef, m.planet);
+double terrain_height(const Model& m, const GearInputs& in, const std::vector<double>& v,
+                      const Vector3d& r_ecef, Vector3d& normal) {
+  const Geodetic geo = ecef_to_geodetic_no_angles(r_ecef, in.ellipse);
   const double cl = geo.cos_lat;
   normal = {cl * geo.cos_lon, cl * geo.sin_lon, geo.sin_lat};
   return geo.h_ft - v[m.s.terrain_elev];
@@ -226,7 +227,7 @@ void contact_reaction(const Model& m, const Frames& f, State& s, const GearInput
     const Vector3d body = structural_to_body(Vector3d(v[g.x], v[g.y], v[g.z]), in.cg_in);
     const Vector3d r_ecef = f.r_ecef + f.Tl2ec * (f.Tb2l * body);
     Vector3d normal;
-    const double height = terrain_height(m, v, r_ecef, normal);
+    const double height = terrain_height(m, in, v, r_ecef, normal);
     v[g.agl] = height;
     Touch t;
     double leg = 1.0;
@@ -268,6 +269,7 @@ GearInputs gear_inputs(const Model& m, const State& s, Discrete mode) {
   in.brake[static_cast<int>(BrakeGroup::kLeft)] = v[k.left_brake];
   in.brake[static_cast<int>(BrakeGroup::kRight)] = v[k.right_brake];
   in.brake[static_cast<int>(BrakeGroup::kCenter)] = v[k.center_brake];
+  in.ellipse = ellipse_of(m.planet);
   return in;
 }
 
