@@ -1,5 +1,6 @@
 // JSBSim's FGCondition: <test>/<condition> elements holding one "lhs OP rhs" per line and nested
 // groups of the same element name, combined with logic="AND" (default) or "OR".
+#include <cstddef>
 #include <cstdint>
 #include <string_view>
 
@@ -26,23 +27,19 @@ namespace {
 
 using Nodes = std::vector<Condition::Node>;
 
+// Without a branch on the comparison (its kind varies from leaf to leaf, which the branch
+// predictor misses): bit 0 a < b, bit 1 a == b, bit 2 a > b (none when unordered); each kind
+// passes on some of them, and != is the negation of ==.
 bool eval_leaf(const Condition::Node& n, const double* v) {
   const double a = n.lhs_sign * v[n.lhs];
   const double b = n.rhs == kNoProp ? n.rhs_value : n.rhs_sign * v[n.rhs];
-  switch (n.cmp) {
-    case Cmp::kEq:
-      return a == b;
-    case Cmp::kNe:
-      return a != b;
-    case Cmp::kLt:
-      return a < b;
-    case Cmp::kLe:
-      return a <= b;
-    case Cmp::kGt:
-      return a > b;
-    default:
-      return a >= b;
-  }
+  // Indexed by Cmp: kEq, kNe, kLt, kLe, kGt, kGe.
+  static constexpr unsigned kPass[] = {2u, 2u, 1u, 3u, 4u, 6u};
+  static constexpr unsigned kNegate[] = {0u, 1u, 0u, 0u, 0u, 0u};
+  const unsigned order = static_cast<unsigned>(a < b) | static_cast<unsigned>(a == b) << 1 |
+                         static_cast<unsigned>(a > b) << 2;
+  const auto k = static_cast<std::size_t>(n.cmp);
+  return ((order & kPass[k]) != 0u) != (kNegate[k] != 0u);
 }
 
 // A group at `g` (its children follow it). Leaves are tested in the loop; only nested groups

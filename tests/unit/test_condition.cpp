@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "libfdm/model/function.h"
 
 namespace sortie {
@@ -31,6 +33,24 @@ TEST(Condition, EverySpellingOfEveryOperator) {
     EXPECT_FALSE(f.test(std::string("<test>x ") + op + " 1</test>"));
   for (const char* op : {">=", "ge", "GE"})
     EXPECT_TRUE(f.test(std::string("<test>y ") + op + " x</test>"));
+}
+
+// Every operator on every order of its operands, and a NaN operand (C++'s comparisons: all
+// false but !=), so that the branch-free evaluation matches the comparisons themselves.
+TEST(Condition, EveryOperatorOnLessEqualGreaterAndNaN) {
+  Fixture f;
+  const double nan = std::nan("");
+  const char* ops[] = {"==", "!=", "lt", "le", "gt", "ge"};
+  for (double x : {1.0, 2.0, 3.0, nan}) {
+    f.v[f.x] = x;  // y = 2
+    const bool expected[] = {x == 2.0, x != 2.0, x<2.0, x <= 2.0, x> 2.0, x >= 2.0};
+    for (int k = 0; k < 6; ++k) {
+      EXPECT_EQ(f.test(std::string("<test>x ") + ops[k] + " y</test>"), expected[k])
+          << "x = " << x << " " << ops[k] << " 2";
+      EXPECT_EQ(f.test(std::string("<test>x ") + ops[k] + " 2</test>"), expected[k])
+          << "x = " << x << " " << ops[k] << " 2 (number)";
+    }
+  }
 }
 
 TEST(Condition, LogicDefaultsToAndAndNests) {
