@@ -3,6 +3,7 @@
 // compiled part (GroundModel, in Model) and what they change during a run (GroundState, in
 // State). Units: locations [in] structural frame, forces [lbf], lengths [ft], speeds [ft/s].
 #include <Eigen/Dense>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,11 @@ struct GroundState {
     double compression = 0.0, compression_speed = 0.0;         // [ft], [ft/s]
     Eigen::Vector3d wheel_velocity = Eigen::Vector3d::Zero();  // gear frame [ft/s]
     double lambda[3] = {0.0, 0.0, 0.0};  // friction multipliers kept frame to frame [lbf]
+    // cos and sin of steer_rad for the bits of steer_rad they were computed from (most wheels
+    // never steer; each touching wheel uses them twice a frame).
+    std::uint64_t steer_bits = 0;
+    bool steer_trig_valid = false;
+    double steer_cos = 1.0, steer_sin = 0.0;
   };
   std::vector<Unit> units;
   double last_steer_cmd = 0.0;

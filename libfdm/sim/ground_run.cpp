@@ -4,7 +4,9 @@
 #include "libfdm/sim/ground_run.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "libfdm/model/geodesy.h"
@@ -64,10 +66,21 @@ void command_steering(const Contact& g, const std::vector<double>& v, Unit& u, b
     u.steer_rad = cmd * g.max_steer_deg * kDegToRad;
 }
 
+// cos and sin of the unit's steering angle, computed again only when its bits change.
+void steer_trig(Unit& u) {
+  const auto bits = std::bit_cast<std::uint64_t>(u.steer_rad);
+  if (u.steer_trig_valid && bits == u.steer_bits) return;
+  u.steer_cos = std::cos(u.steer_rad);
+  u.steer_sin = std::sin(u.steer_rad);
+  u.steer_bits = bits;
+  u.steer_trig_valid = true;
+}
+
 // FGLGear::ComputeGroundFrame: x the rolling direction and y the slip direction, both projected
 // on the ground, z the ground normal.
-Matrix3d ground_frame(const Matrix3d& T_gear, double steer, const Vector3d& n) {
-  Vector3d roll = T_gear * Vector3d(std::cos(steer), std::sin(steer), 0.0);
+Matrix3d ground_frame(const Matrix3d& T_gear, Unit& u, const Vector3d& n) {
+  steer_trig(u);
+  Vector3d roll = T_gear * Vector3d(u.steer_cos, u.steer_sin, 0.0);
   Vector3d side = n.cross(roll);
   roll -= roll.dot(n) * n;
   roll.normalize();
@@ -194,7 +207,7 @@ void touching(const Contact& g, const Frames& f, State& s, const GearInputs& in,
   const bool castered = g.castered != kNoProp && v[g.castered] != 0.0;
   if (castered && std::hypot(u.wheel_velocity[0], u.wheel_velocity[1]) > 0.1)
     u.steer_rad = std::atan2(u.wheel_velocity[1], std::abs(u.wheel_velocity[0]));
-  t.T = ground_frame(g.T_gear, u.steer_rad, n);
+  t.T = ground_frame(g.T_gear, u, n);
   t.ground_velocity = t.T.transpose() * body_velocity;
   if (in.trim || in.dt == 0.0) {
     u.compression_speed = 0.0;  // steady state is sought during trim
@@ -250,8 +263,8 @@ void contact_reaction(const Model& m, const Frames& f, State& s, const GearInput
   v[g.compression_speed] = u.compression_speed;
   if (g.type == ContactType::kBogey) {
     v[g.slip_deg] = u.wheel_slip_deg;
-    v[g.wheel_speed] =
-        u.wheel_velocity[0] * std::cos(u.steer_rad) + u.wheel_velocity[1] * std::sin(u.steer_rad);
+    steer_trig(u);
+    v[g.wheel_speed] = u.wheel_velocity[0] * u.steer_cos + u.wheel_velocity[1] * u.steer_sin;
   }
   if (g.steering_deg != kNoProp) v[g.steering_deg] = u.steer_rad * kRadToDeg;
   if (g.steer_pos_deg != kNoProp)
