@@ -4,7 +4,9 @@
 #include "libfdm/sim/ground_run.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "libfdm/model/geodesy.h"
@@ -30,6 +32,7 @@ struct GearInputs {
   bool trim = false;
   double fcs_gear_pos = 1.0;
   double brake[4] = {0.0, 0.0, 0.0, 0.0};  // by BrakeGroup
+  Ellipse ellipse{};                       // the planet's, for each contact's terrain height
 };
 
 // The contact geometry once it touches the ground.
@@ -63,10 +66,21 @@ void command_steering(const Contact& g, const std::vector<double>& v, Unit& u, b
     u.steer_rad = cmd * g.max_steer_deg * kDegToRad;
 }
 
+// cos and sin of the unit's steering angle, computed again only when its bits change.
+void steer_trig(Unit& u) {
+  const auto bits = std::bit_cast<std::uint64_t>(u.steer_rad);
+  if (u.steer_trig_valid && bits == u.steer_bits) return;
+  u.steer_cos = std::cos(u.steer_rad);
+  u.steer_sin = std::sin(u.steer_rad);
+  u.steer_bits = bits;
+  u.steer_trig_valid = true;
+}
+
 // FGLGear::ComputeGroundFrame: x the rolling direction and y the slip direction, both projected
 // on the ground, z the ground normal.
-Matrix3d ground_frame(const Matrix3d& T_gear, double steer, const Vector3d& n) {
-  Vector3d roll = T_gear * Vector3d(std::cos(steer), std::sin(steer), 0.0);
+Matrix3d ground_frame(const Matrix3d& T_gear, Unit& u, const Vector3d& n) {
+  steer_trig(u);
+  Vector3d roll = T_gear * Vector3d(u.steer_cos, u.steer_sin, 0.0);
   Vector3d side = n.cross(roll);
   roll -= roll.dot(n) * n;
   roll.normalize();
@@ -154,9 +168,9 @@ void register_friction(const Contact& g, const std::vector<double>& v, const Tou
 
 // Height of the point above the terrain along the local vertical and the terrain's normal
 // (JSBSim's default ground callback: a flat ellipsoid-parallel terrain), ECEF.
-double terrain_height(const Model& m, const std::vector<double>& v, const Vector3d& r_ecef,
-                      Vector3d& normal) {
-  const Geodetic geo = ecef_to_geodetic_no_angles(r_ecef, m.planet);
+double terrain_height(const Model& m, const GearInputs& in, const std::vector<double>& v,
+                      const Vector3d& r_ecef, Vector3d& normal) {
+  const Geodetic geo = ecef_to_geodetic_no_angles(r_ecef, in.ellipse);
   const double cl = geo.cos_lat;
   normal = {cl * geo.cos_lon, cl * geo.sin_lon, geo.sin_lat};
   return geo.h_ft - v[m.s.terrain_elev];
@@ -193,7 +207,7 @@ void touching(const Contact& g, const Frames& f, State& s, const GearInputs& in,
   const bool castered = g.castered != kNoProp && v[g.castered] != 0.0;
   if (castered && std::hypot(u.wheel_velocity[0], u.wheel_velocity[1]) > 0.1)
     u.steer_rad = std::atan2(u.wheel_velocity[1], std::abs(u.wheel_velocity[0]));
-  t.T = ground_frame(g.T_gear, u.steer_rad, n);
+  t.T = ground_frame(g.T_gear, u, n);
   t.ground_velocity = t.T.transpose() * body_velocity;
   if (in.trim || in.dt == 0.0) {
     u.compression_speed = 0.0;  // steady state is sought during trim
@@ -226,7 +240,7 @@ void contact_reaction(const Model& m, const Frames& f, State& s, const GearInput
     const Vector3d body = structural_to_body(Vector3d(v[g.x], v[g.y], v[g.z]), in.cg_in);
     const Vector3d r_ecef = f.r_ecef + f.Tl2ec * (f.Tb2l * body);
     Vector3d normal;
-    const double height = terrain_height(m, v, r_ecef, normal);
+    const double height = terrain_height(m, in, v, r_ecef, normal);
     v[g.agl] = height;
     Touch t;
     double leg = 1.0;
@@ -249,8 +263,8 @@ void contact_reaction(const Model& m, const Frames& f, State& s, const GearInput
   v[g.compression_speed] = u.compression_speed;
   if (g.type == ContactType::kBogey) {
     v[g.slip_deg] = u.wheel_slip_deg;
-    v[g.wheel_speed] =
-        u.wheel_velocity[0] * std::cos(u.steer_rad) + u.wheel_velocity[1] * std::sin(u.steer_rad);
+    steer_trig(u);
+    v[g.wheel_speed] = u.wheel_velocity[0] * u.steer_cos + u.wheel_velocity[1] * u.steer_sin;
   }
   if (g.steering_deg != kNoProp) v[g.steering_deg] = u.steer_rad * kRadToDeg;
   if (g.steer_pos_deg != kNoProp)
@@ -268,6 +282,7 @@ GearInputs gear_inputs(const Model& m, const State& s, Discrete mode) {
   in.brake[static_cast<int>(BrakeGroup::kLeft)] = v[k.left_brake];
   in.brake[static_cast<int>(BrakeGroup::kRight)] = v[k.right_brake];
   in.brake[static_cast<int>(BrakeGroup::kCenter)] = v[k.center_brake];
+  in.ellipse = ellipse_of(m.planet);
   return in;
 }
 

@@ -178,6 +178,19 @@ struct SystemsModel {
   double semimajor = 0.0, semiminor = 0.0;
 };
 
+// The last results of the geometric components' trigonometry and the bit patterns of the
+// angles they came from: the same angle gives the same bits, so a hit changes no result.
+struct FcsMemo {
+  std::uint64_t key = 0;
+  bool valid = false;
+  double r[4] = {0.0, 0.0, 0.0, 0.0};
+};
+struct FcsMemos {
+  FcsMemo wp_source;     // waypoint source latitude: geocentric latitude, its cos and sin, radius
+  FcsMemo wp_target;     // waypoint target latitude: its cos and sin
+  FcsMemo angle_target;  // <angle> target: its cos and sin
+};
+
 struct SystemsState {
   std::vector<double> x;          // component states (see FcsComponent::xs)
   std::vector<int> exec_count;    // per channel: JSBSim's ExecFrameCountSinceLastRun
@@ -191,6 +204,7 @@ struct SystemsState {
   // components run their continuous-time form, outputs from the states cx, derivatives to cxdot.
   bool linear = false;
   std::vector<double> cx, cxdot;  // see FcsComponent::cxs
+  FcsMemos memo;
 };
 
 }  // namespace sortie
