@@ -4,7 +4,8 @@
 // ../shared/reference: c172_cruise_8K's engine start, JSBSim's full trim preset, speed x
 // altitude, warm-started as `sortie trim --sweep` does); then the JSBSim 737 (two turbines) in
 // cruise from ../shared/reference/jsbsim: NLopt full trims over speed x altitude, warm-started,
-// JSBSim's classic trim (do_simple_trim) at the same points, and linearizations.
+// JSBSim's classic trim (do_simple_trim) at the same points (failed ones included), and
+// linearizations. A point out of reach within the bounds (past full throttle) is reported as such.
 // Run: build/bench/bench_trim [points_per_axis]
 #include <algorithm>
 #include <chrono>
@@ -16,8 +17,8 @@
 #include "libfdm/sim/dynamics.h"
 #include "libfdm/sim/simulation.h"
 #include "linearize/linearize.h"
-#include "trim/simple_trim.h"
 #include "trim/jsbsim_classic.h"
+#include "trim/simple_trim.h"
 #include "trim/spec_xml.h"
 #include "trim/trim.h"
 
@@ -49,7 +50,7 @@ static int c172x_sweep(int n) {
   const State base = sim.initial_condition_state();
   const trim::TrimSpec spec = trim::preset(sim.model(), base, "full");
   std::vector<double> trim_t, lin_t, evals;
-  int failed = 0;
+  int failed = 0, beyond = 0;
   std::vector<std::pair<std::string, double>> warm;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
@@ -63,8 +64,10 @@ static int c172x_sweep(int n) {
       trim_t.push_back(r.seconds);
       evals.push_back(r.iterations);
       if (!r.converged) {
-        ++failed;
-        std::printf("failed: h %.0f ft, vt %.1f ft/s: %s\n", *s.h_sl_ft, *s.vt_fps,
+        // Out of reach within the bounds (e.g. past full throttle) is a result, not a failure.
+        ++(r.limiting_bounds.empty() ? failed : beyond);
+        std::printf("%s: h %.0f ft, vt %.1f ft/s: %s\n",
+                    r.limiting_bounds.empty() ? "failed" : "out of reach", *s.h_sl_ft, *s.vt_fps,
                     r.reason.c_str());
         continue;
       }
@@ -76,7 +79,7 @@ static int c172x_sweep(int n) {
     }
   std::printf(
       "# build/bench/bench_trim %d   (c172x full trims, h 1000..8000 ft x vt 140..220 ft/s)\n", n);
-  std::printf("points %d, failed %d\n", n * n, failed);
+  std::printf("points %d, failed %d, out of reach within the bounds %d\n", n * n, failed, beyond);
   std::printf("median trim time, warm-started: %.3f ms (median %.0f evaluations)\n",
               1e3 * median(trim_t), median(evals));
   std::printf("median linearization time (13 states with Rpm0, 4 inputs): %.3f ms\n",
@@ -104,7 +107,7 @@ static int bench_737(int n) {
   sim.step();
   std::vector<double> nlopt_t, classic_t, lin_t, jsb_lin_t;
   std::vector<double> evals;
-  int failed = 0, classic_failed = 0;
+  int failed = 0, beyond = 0, classic_failed = 0;
   std::vector<std::pair<std::string, double>> warm;
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
@@ -122,16 +125,20 @@ static int bench_737(int n) {
       const trim::TrimResult r = trim::solve(m, base, s);
       nlopt_t.push_back(r.seconds);
       evals.push_back(r.iterations);
-      if (!r.converged) {
-        ++failed;
-        std::printf("737 point h %.0f ft, vt %.0f ft/s failed: %s\n", ic.h_sl_ft(), ic.vt_fps,
-                    r.reason.c_str());
-        continue;
-      }
-      warm = r.variables;
+      // The classic trim runs at every point, so the two verdicts can be compared.
       const trim::ClassicResult c = trim::classic_trim(m, sim.state(), ic, 1);
       classic_t.push_back(c.seconds);
       classic_failed += !c.converged;
+      if (!r.converged) {
+        ++(r.limiting_bounds.empty() ? failed : beyond);
+        std::printf("737 point h %.0f ft, vt %.0f ft/s %s: %s\n", ic.h_sl_ft(), ic.vt_fps,
+                    r.limiting_bounds.empty() ? "failed" : "out of reach", r.reason.c_str());
+        std::printf("  classic trim there: %s", c.converged ? "converged" : c.reason.c_str());
+        for (const auto& [name, v] : c.residuals) std::printf(", %s %.3g", name.c_str(), v);
+        std::printf("\n");
+        continue;
+      }
+      warm = r.variables;
       const auto t0 = Clock::now();
       const lin::StateSpace ss = lin::linearize(m, r.state, lin::Selection{});
       lin_t.push_back(seconds_since(t0));
@@ -144,7 +151,8 @@ static int bench_737(int n) {
     }
   std::printf(
       "# build/bench/bench_trim %d   (737 full trims, h 20000..36000 ft x vt 650..800 ft/s)\n", n);
-  std::printf("points %d, NLopt failed %d, classic failed %d\n", n * n, failed, classic_failed);
+  std::printf("points %d, NLopt failed %d, out of reach within the bounds %d, classic failed %d\n",
+              n * n, failed, beyond, classic_failed);
   std::printf("median NLopt trim time, warm-started: %.3f ms (median %.0f evaluations)\n",
               1e3 * median(nlopt_t), median(evals));
   std::printf("median JSBSim-classic trim time (do_simple_trim): %.3f ms\n",
@@ -203,7 +211,8 @@ int main(int argc, char** argv) {
   std::printf("median trim time, cold-started: %.3f ms\n", 1e3 * median(cold_t));
   std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
   failed += c172x_sweep(std::min(n, 10));
-  // 737 points past its thrust (the throttle at its bound, reported above) are expected.
-  bench_737(std::max(2, n / 2));
+  // Points past full thrust (the throttle at its bound, reported above) are results, not
+  // failures: only trims that fail inside the bounds make the exit status non-zero.
+  failed += bench_737(std::max(2, n / 2));
   return failed == 0 ? 0 : 1;
 }

@@ -214,8 +214,46 @@ std::vector<double> start_point(const std::vector<double>& x0, int k) {
   return x;
 }
 
+// The bounds that hold the best point back: variables at a bound whose cost gradient points out
+// of the box (the residuals would fall past the bound), at a point where the other variables
+// cannot lower the cost much (the Gauss-Newton step without those variables predicts less than
+// half of the cost away; otherwise the search stalled and the bounds prove nothing). The
+// gradient of the cost / 2 is J^T r, J one-sided at the bound over 1e-4 of each range. A bound
+// counts when |J^T r| exceeds 1e-4 of the residual norm (about d residual / d variable over the
+// whole range): measured at the best points of bench_trim, 6.8 for the 737's throttle past full
+// thrust, 2.5e-3..3e-3 for the c172x's (the last bit of a piston throttle moves udot little;
+// the c172x's free variables there: at most 1.2e-6).
+std::vector<std::string> limiting_bounds(Problem& p, const std::vector<double>& x) {
+  std::vector<std::string> out;
+  const std::size_t n = p.n(), m = p.m();
+  std::vector<double> r(m), J;
+  if (!p.residuals(x.data(), r.data())) return out;
+  double cost = 0.0;
+  for (double v : r) cost += v * v;
+  if (!(cost > 0.0) || !p.jacobian(x.data(), 1e-4, J)) return out;
+  Eigen::MatrixXd A =
+      Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          J.data(), static_cast<long>(m), static_cast<long>(n));
+  const Eigen::VectorXd rv = Eigen::Map<Eigen::VectorXd>(r.data(), static_cast<long>(m));
+  const Eigen::VectorXd g = A.transpose() * rv;
+  const double norm = std::sqrt(cost);
+  for (std::size_t j = 0; j < n; ++j) {
+    const bool lower = x[j] <= 1e-9, upper = x[j] >= 1.0 - 1e-9;
+    const long k = static_cast<long>(j);
+    if ((upper && g[k] < -1e-4 * norm) || (lower && g[k] > 1e-4 * norm)) {
+      out.push_back(p.vars()[j].name + (upper ? "=upper" : "=lower"));
+      A.col(k).setZero();
+    }
+  }
+  if (out.empty()) return out;
+  const Eigen::VectorXd dx = A.completeOrthogonalDecomposition().solve(-rv);
+  if ((rv + A * dx).squaredNorm() < 0.5 * cost) out.clear();
+  return out;
+}
+
 std::string describe_failure(Problem& p, const std::vector<double>& x, bool out_of_time,
-                             int evaluations, const std::vector<std::string>& active) {
+                             int evaluations, const std::vector<std::string>& active,
+                             const std::vector<std::string>& limiting) {
   std::vector<double> r(p.m());
   const bool finite = p.residuals(x.data(), r.data());
   std::ostringstream os;
@@ -241,6 +279,10 @@ std::string describe_failure(Problem& p, const std::vector<double>& x, bool out_
   if (!active.empty()) {
     os << "; at their bounds:";
     for (const auto& a : active) os << " " << a;
+  }
+  if (!limiting.empty()) {
+    os << "; out of reach within the bounds: the residuals fall past";
+    for (const auto& a : limiting) os << " " << a;
   }
   if (out_of_time)
     os << "; time budget exhausted";
@@ -288,8 +330,11 @@ TrimResult solve(const Model& m, const State& base, const TrimSpec& spec,
   res.point = p.point();
   res.state = p.state();
   res.iterations = p.evaluations();
-  if (!res.converged)
-    res.reason = describe_failure(p, x, search.out_of_time, p.evaluations(), res.active_bounds);
+  if (!res.converged) {
+    res.limiting_bounds = limiting_bounds(p, x);
+    res.reason = describe_failure(p, x, search.out_of_time, p.evaluations(), res.active_bounds,
+                                  res.limiting_bounds);
+  }
   // Leave the result state evaluated at the best point.
   p.residuals(x.data(), r.data());
   res.state = p.state();

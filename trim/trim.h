@@ -95,7 +95,10 @@ struct TrimResult {
   std::vector<std::pair<std::string, double>> variables;  // name -> trimmed value
   std::vector<std::pair<std::string, double>> residuals;  // target -> reached - wanted
   std::vector<std::string> active_bounds;                 // "name=lower" / "name=upper"
-  int iterations = 0;                                     // objective evaluations (all starts)
+  // On failure, the active bounds the residuals push against (moving past them would lower the
+  // cost): the targets lie beyond the bounds, e.g. a speed past full thrust. Empty otherwise.
+  std::vector<std::string> limiting_bounds;
+  int iterations = 0;  // objective evaluations (all starts)
   int starts_used = 0;
   double seconds = 0.0;
   double cost = 0.0;  // sum of squared scaled residuals
