@@ -50,6 +50,7 @@ static int c172x_sweep(int n) {
   const State base = sim.initial_condition_state();
   const trim::TrimSpec spec = trim::preset(sim.model(), base, "full");
   std::vector<double> trim_t, lin_t, evals;
+  std::size_t n_states = 0, n_inputs = 0;  // of the last linear model
   int failed = 0, beyond = 0;
   std::vector<std::pair<std::string, double>> warm;
   for (int i = 0; i < n; ++i)
@@ -75,15 +76,17 @@ static int c172x_sweep(int n) {
       const auto t0 = Clock::now();
       const lin::StateSpace ss = lin::linearize(sim.model(), r.state, lin::Selection{});
       lin_t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-      (void)ss;
+      n_states = ss.states.size();
+      n_inputs = ss.inputs.size();
     }
   std::printf(
       "# build/bench/bench_trim %d   (c172x full trims, h 1000..8000 ft x vt 140..220 ft/s)\n", n);
   std::printf("points %d, failed %d, out of reach within the bounds %d\n", n * n, failed, beyond);
   std::printf("median trim time, warm-started: %.3f ms (median %.0f evaluations)\n",
               1e3 * median(trim_t), median(evals));
-  std::printf("median linearization time (13 states with Rpm0, 4 inputs): %.3f ms\n",
-              1e3 * median(lin_t));
+  std::printf(
+      "median linearization time (%zu states with Rpm0 and the FCS's, %zu inputs): %.3f ms\n",
+      n_states, n_inputs, 1e3 * median(lin_t));
   return failed;
 }
 
@@ -106,6 +109,7 @@ static int bench_737(int n) {
     sim.set_property(*m.props.find(e), 1.0);
   sim.step();
   std::vector<double> nlopt_t, classic_t, lin_t, jsb_lin_t;
+  std::size_t n_states = 0, n_inputs = 0;  // of the last linear model
   std::vector<double> evals;
   int failed = 0, beyond = 0, classic_failed = 0;
   std::vector<std::pair<std::string, double>> warm;
@@ -142,7 +146,8 @@ static int bench_737(int n) {
       const auto t0 = Clock::now();
       const lin::StateSpace ss = lin::linearize(m, r.state, lin::Selection{});
       lin_t.push_back(seconds_since(t0));
-      (void)ss;
+      n_states = ss.states.size();
+      n_inputs = ss.inputs.size();
       const auto t1 = Clock::now();
       const lin::StateSpace js =
           lin::jsbsim_linearize(m, c.state, sim.initial_conditions(), sim.ic_environment());
@@ -157,7 +162,8 @@ static int bench_737(int n) {
               1e3 * median(nlopt_t), median(evals));
   std::printf("median JSBSim-classic trim time (do_simple_trim): %.3f ms\n",
               1e3 * median(classic_t));
-  std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
+  std::printf("median linearization time (%zu states, %zu inputs): %.3f ms\n", n_states, n_inputs,
+              1e3 * median(lin_t));
   std::printf("median JSBSim-scheme linearization time (do_linearization): %.3f ms\n",
               1e3 * median(jsb_lin_t));
   return failed;
@@ -175,6 +181,7 @@ int main(int argc, char** argv) {
                               "aircraft/f16-stevens-lewis/trim-level.xml");
   const trim::TrimSpec base = trim::parse_trim_element(el, sim.model(), sim.state());
   std::vector<double> warm_t, cold_t, lin_t;
+  std::size_t n_states = 0, n_inputs = 0;  // of the last linear model
   std::vector<int> warm_evals;
   int failed = 0;
   std::vector<std::pair<std::string, double>> warm;
@@ -200,7 +207,8 @@ int main(int argc, char** argv) {
       const auto t0 = Clock::now();
       const lin::StateSpace ss = lin::linearize(sim.model(), r.state, sel);
       lin_t.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-      (void)ss;
+      n_states = ss.states.size();
+      n_inputs = ss.inputs.size();
     }
   std::vector<double> ev(warm_evals.begin(), warm_evals.end());
   std::printf(
@@ -209,7 +217,8 @@ int main(int argc, char** argv) {
   std::printf("median trim time, warm-started: %.3f ms (median %.0f evaluations)\n",
               1e3 * median(warm_t), median(ev));
   std::printf("median trim time, cold-started: %.3f ms\n", 1e3 * median(cold_t));
-  std::printf("median linearization time (12 states, 4 inputs): %.3f ms\n", 1e3 * median(lin_t));
+  std::printf("median linearization time (%zu states, %zu inputs): %.3f ms\n", n_states, n_inputs,
+              1e3 * median(lin_t));
   failed += c172x_sweep(std::min(n, 10));
   // Points past full thrust (the throttle at its bound, reported above) are results, not
   // failures: only trims that fail inside the bounds make the exit status non-zero.
