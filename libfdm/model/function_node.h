@@ -83,7 +83,7 @@ struct ExprProgram {
   std::vector<Expr::Node> nodes;  // root is nodes[0]
   std::vector<Table> tables;
   std::vector<DmlTable> dml_tables;  // DAVE-ML tables (daveml_table.h)
-  std::vector<std::uint32_t> args;  // node indices of arguments, for random access
+  std::vector<std::uint32_t> args;   // node indices of arguments, for random access
 };
 
 // Evaluate the subtree rooted at node `i`.

@@ -24,12 +24,12 @@ enum PropFlags : std::uint8_t {
 };
 
 struct PropertyInfo {
-  std::string name;      // canonical: no leading '/', no "fdm/jsbsim/", no "[0]"
+  std::string name;  // canonical: no leading '/', no "fdm/jsbsim/", no "[0]"
   std::uint8_t flags = kReadWrite;
   bool defined = false;  // false while only referenced
   bool persistent = false;
   double initial = 0.0;
-  SourceLoc origin;      // where it was defined, or first referenced
+  SourceLoc origin;  // where it was defined, or first referenced
   // Index into the simulation's setter table when writing this property from a script or the
   // command line must also change the physical state (e.g. position/h-sl-ft); -1 otherwise.
   int setter = -1;

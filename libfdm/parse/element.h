@@ -28,9 +28,9 @@ struct Element {
   const Element* child(std::string_view child_name) const;  // first child of that name
   std::vector<const Element*> children_named(std::string_view child_name) const;
 
-  std::string trimmed_text() const;       // text with surrounding white space removed
-  double number() const;                  // text as one number
-  std::vector<double> numbers() const;    // text as white-space separated numbers
+  std::string trimmed_text() const;     // text with surrounding white space removed
+  double number() const;                // text as one number
+  std::vector<double> numbers() const;  // text as white-space separated numbers
   // Text as a number, converted from this element's unit= attribute (if any) to `target`.
   double number_in(std::string_view target_unit) const;
   // Child's number converted to target unit; throws naming this element when absent.

@@ -11,9 +11,12 @@ Eigen::Matrix3d quat_to_matrix(const Eigen::Vector4d& q) {
   const double q0q1 = q0 * q1, q0q2 = q0 * q2, q0q3 = q0 * q3;
   const double q1q2 = q1 * q2, q1q3 = q1 * q3, q2q3 = q2 * q3;
   Eigen::Matrix3d T;
+  // One row of the matrix a line.
+  // clang-format off
   T << q0q0 + q1q1 - q2q2 - q3q3, 2.0 * (q1q2 + q0q3), 2.0 * (q1q3 - q0q2),
       2.0 * (q1q2 - q0q3), q0q0 - q1q1 + q2q2 - q3q3, 2.0 * (q2q3 + q0q1),
       2.0 * (q1q3 + q0q2), 2.0 * (q2q3 - q0q1), q0q0 - q1q1 - q2q2 + q3q3;
+  // clang-format on
   return T;
 }
 
@@ -84,6 +87,5 @@ Eigen::Vector4d quat_derivative(const Eigen::Vector4d& q, const Eigen::Vector3d&
           0.5 * (q[3] * w[0] + q[0] * w[1] - q[1] * w[2]),
           0.5 * (-q[2] * w[0] + q[1] * w[1] + q[0] * w[2])};
 }
-
 
 }  // namespace sortie

@@ -10,17 +10,18 @@
 namespace sortie {
 
 struct LoadPaths {
-  std::filesystem::path root;           // --root (JSBSim's root directory)
-  std::filesystem::path aircraft_dir;   // root/aircraft by default
-  std::filesystem::path engine_dir;     // root/engine
-  std::filesystem::path systems_dir;    // root/systems
+  std::filesystem::path root;          // --root (JSBSim's root directory)
+  std::filesystem::path aircraft_dir;  // root/aircraft by default
+  std::filesystem::path engine_dir;    // root/engine
+  std::filesystem::path systems_dir;   // root/systems
 };
 LoadPaths default_paths(const std::filesystem::path& root);
 
 // Resolve a file= reference the way JSBSim searches: the referring file's folder, the aircraft
 // folder, its Systems/ and systems/ subfolders, and the given extra folders; ".xml" is appended
 // when missing. Throws LoadError at `where` when nothing is found.
-std::filesystem::path find_include(const std::string& name, const std::filesystem::path& aircraft_dir,
+std::filesystem::path find_include(const std::string& name,
+                                   const std::filesystem::path& aircraft_dir,
                                    const std::vector<std::filesystem::path>& extra,
                                    const SourceLoc& where);
 

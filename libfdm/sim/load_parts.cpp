@@ -1,14 +1,13 @@
 #include "libfdm/sim/load_parts.h"
 
-#include "libfdm/sim/daveml_hook.h"
-#include "libfdm/model/dispersion.h"
-#include "libfdm/sim/mass_dispersion.h"
-
 #include <algorithm>
-
-#include "libfdm/parse/units.h"
 #include <cmath>
 #include <numbers>
+
+#include "libfdm/model/dispersion.h"
+#include "libfdm/parse/units.h"
+#include "libfdm/sim/daveml_hook.h"
+#include "libfdm/sim/mass_dispersion.h"
 
 namespace sortie {
 
@@ -61,8 +60,9 @@ void ModelCompiler::compile_document(const Element& root) {
     } else if (n == "output") {
       directives.push_back(el);
     } else if (n == "buoyant_forces") {
-      el.fail("<buoyant_forces> (gas cells) is not supported yet; refusing to fly this model "
-              "without them");
+      el.fail(
+          "<buoyant_forces> (gas cells) is not supported yet; refusing to fly this model "
+          "without them");
     } else if (n == "input") {
       // A socket for an external program (FlightGear, a GUI): nothing to do in a batch run,
       // which is how JSBSim's batch executable treats it when no client connects.
@@ -179,7 +179,8 @@ void ModelCompiler::mass_balance(const Element& el) {
     p.z = m.props.define("inertia/pointmass-location-Z-inches" + idx, kReadWrite, 0.0, pm->loc);
     const double w = pm->child_number_in("weight", "LBS");
     m.props.set_initial(p.weight, w);
-    record_dispersion(m.props, *pm->child("weight"), "mass_balance/pointmass/weight", p.weight, w, "LBS");
+    record_dispersion(m.props, *pm->child("weight"), "mass_balance/pointmass/weight", p.weight, w,
+                      "LBS");
     const Element* loc = pm->child("location");
     if (!loc) pm->fail("<pointmass> needs a <location>");
     const Eigen::Vector3d r = read_location(*loc, "IN");
@@ -188,9 +189,11 @@ void ModelCompiler::mass_balance(const Element& el) {
     m.props.set_initial(p.z, r[2]);
     PropId xyz[3] = {p.x, p.y, p.z};
     dispersible_location(m, *loc, "mass_balance/pointmass/location", xyz, r, true);
-    if (pm->child("form")) pm->child("form")->fail("<form> point-mass shapes are not supported yet");
+    if (pm->child("form"))
+      pm->child("form")->fail("<form> point-mass shapes are not supported yet");
     p.inertia.diagonal() << pm->child_number_in_or("ixx", "SLUG*FT2", 0.0),
-        pm->child_number_in_or("iyy", "SLUG*FT2", 0.0), pm->child_number_in_or("izz", "SLUG*FT2", 0.0);
+        pm->child_number_in_or("iyy", "SLUG*FT2", 0.0),
+        pm->child_number_in_or("izz", "SLUG*FT2", 0.0);
     mb.point_masses.push_back(p);
     ++i;
   }

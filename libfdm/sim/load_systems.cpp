@@ -1,8 +1,7 @@
+#include <algorithm>
 #include <cctype>
 
 #include "libfdm/sim/daveml_hook.h"
-#include <algorithm>
-
 #include "libfdm/sim/fcs_load.h"
 #include "libfdm/sim/load_parts.h"
 

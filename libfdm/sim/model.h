@@ -43,13 +43,13 @@ enum class MomentAxes { kBody, kStability, kWind };
 struct Aerodynamics {
   AeroAxes force_axes = AeroAxes::kBodyXYZ;
   MomentAxes moment_axes = MomentAxes::kBody;
-  std::vector<Function> force[3];   // native force axes, summed
-  std::vector<Function> moment[3];  // native moment axes, summed
-  std::vector<Function> functions;  // other named functions in <aerodynamics>, run first
+  std::vector<Function> force[3];        // native force axes, summed
+  std::vector<Function> moment[3];       // native moment axes, summed
+  std::vector<Function> functions;       // other named functions in <aerodynamics>, run first
   std::vector<Function> force_at_cg[3];  // apply_at_cg="true": no moment transfer
-  Expr rp_shift;                    // <aero_ref_pt_shift_x> [fraction of the chord]
+  Expr rp_shift;                         // <aero_ref_pt_shift_x> [fraction of the chord]
   bool has_rp_shift = false;
-  double hyst_min_rad = 0.0;        // <hysteresis_limits> (both zero: no hysteresis)
+  double hyst_min_rad = 0.0;  // <hysteresis_limits> (both zero: no hysteresis)
   double hyst_max_rad = 0.0;
 };
 
@@ -86,7 +86,7 @@ struct Model {
     Function fn;
   };
   std::vector<AtmosphereOverride> atmosphere_functions;
-  SystemsModel systems;                    // FCS, autopilot and <system> channels
+  SystemsModel systems;  // FCS, autopilot and <system> channels
   PropulsionModel propulsion;
   GroundModel ground;
   WindsModel winds;

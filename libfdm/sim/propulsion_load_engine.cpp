@@ -18,9 +18,12 @@ namespace {
 fs::path find_engine_file(const ModelCompiler& mc, const Element& el, const std::string& name) {
   std::string file = name;
   if (fs::path(file).extension() != ".xml") file += ".xml";
-  const fs::path dirs[] = {mc.aircraft_dir / "Engines", mc.aircraft_dir / "engines",
-                           mc.aircraft_dir / "Engine", mc.aircraft_dir / "engine",
-                           mc.aircraft_dir, mc.paths.engine_dir};
+  const fs::path dirs[] = {mc.aircraft_dir / "Engines",
+                           mc.aircraft_dir / "engines",
+                           mc.aircraft_dir / "Engine",
+                           mc.aircraft_dir / "engine",
+                           mc.aircraft_dir,
+                           mc.paths.engine_dir};
   for (const auto& d : dirs)
     if (fs::is_regular_file(d / file)) return d / file;
   el.fail("engine or thruster file \"" + name + "\" not found in " +

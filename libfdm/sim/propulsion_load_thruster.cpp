@@ -103,9 +103,12 @@ void load_thruster(ModelCompiler& mc, const Element& thr, int index, EngineModel
     // The referenced file's root is the thruster (<propeller>, <nozzle>, <direct>).
     std::string name = *thr.attr("file");
     std::filesystem::path p;
-    const std::filesystem::path dirs[] = {mc.aircraft_dir / "Engines", mc.aircraft_dir / "engines",
-                                          mc.aircraft_dir / "Engine", mc.aircraft_dir / "engine",
-                                          mc.aircraft_dir, mc.paths.engine_dir};
+    const std::filesystem::path dirs[] = {mc.aircraft_dir / "Engines",
+                                          mc.aircraft_dir / "engines",
+                                          mc.aircraft_dir / "Engine",
+                                          mc.aircraft_dir / "engine",
+                                          mc.aircraft_dir,
+                                          mc.paths.engine_dir};
     if (std::filesystem::path(name).extension() != ".xml") name += ".xml";
     for (const auto& d : dirs)
       if (p.empty() && std::filesystem::is_regular_file(d / name)) p = d / name;

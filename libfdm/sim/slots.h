@@ -5,7 +5,8 @@
 
 namespace sortie {
 
-// X(member, "property/name", flags)
+// X(member, "property/name", flags); the tables stay aligned.
+// clang-format off
 #define SORTIE_CORE_PROPERTIES(X)                                                   \
   X(sim_time, "simulation/sim-time-sec", kRead)                                    \
   X(sim_dt, "simulation/dt", kRead)                                                \
@@ -388,6 +389,7 @@ namespace sortie {
   X(cvode_rtol, "simulation/integrator/cvode/rtol", kReadWrite)                   \
   X(cvode_atol, "simulation/integrator/cvode/atol", kReadWrite)
 
+// clang-format on
 struct CoreSlots {
 #define SORTIE_DECLARE_SLOT(member, name, flags) PropId member = kNoProp;
   SORTIE_CORE_PROPERTIES(SORTIE_DECLARE_SLOT)

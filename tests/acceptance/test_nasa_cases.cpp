@@ -238,9 +238,8 @@ TEST_P(NasaCase, MatchesReference) {
   ASSERT_TRUE(fs::exists(deck / "scripts" / (c.id + ".xml"))) << "deck missing: " << deck;
 
   const fs::path root = make_run_root(c.id, deck);
-  const std::string cmd =
-      quoted(exe) + " run --script=scripts/" + c.id + ".xml --root=" + quoted(root) + " " +
-      c.extra_args;
+  const std::string cmd = quoted(exe) + " run --script=scripts/" + c.id +
+                          ".xml --root=" + quoted(root) + " " + c.extra_args;
   const CommandResult r = run_command(cmd, root);
   ASSERT_EQ(r.exit_code, 0) << c.id << ": `" << cmd << "` failed (" << exit_text(r.exit_code)
                             << "):\n"
