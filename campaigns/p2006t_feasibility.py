@@ -46,7 +46,8 @@ pick (model of 2026-12-24): f 0.92, s 0.5, CD0 0.0235, k 0.0438, the model's val
 climbs, 1.2% each (the closed form's margin falls by about 0.3% per 0.005 of f: less loss,
 less margin; none left at f 0.94). On the model's trims (--figures): max speed 152.0 kt, cruise
 143.2 kt at 75% and 7000 ft, 136.9 kt at 65% and 9000 ft, stall 49.0 kt, best climb 1256 ft/min,
-one engine out 337 ft/min, ceiling about 19,200 ft (473 ft/min at 12,800 ft). The same
+one engine out 361 ft/min (the right engine stopped by its initial condition, cruise_oei_init;
+337 when it was left idling with its propeller feathered), ceiling about 19,200 ft (473 ft/min at 12,800 ft). The same
 arguments, on the model, are the last two tests of
 tests/acceptance/test_bundled_p2006t_performance.cpp (ClimbFiguresNeedAnInstallationLoss,
 CeilingNeedsAPowerLapseNoPistonEngineHas).
@@ -137,7 +138,7 @@ class Sortie:
                   f"--target=flight-path/gamma-rad={gamma}:1e-9",
                   "--property=fcs/throttle-cmd-norm=0.8", "--property=fcs/throttle-cmd-norm[1]=0.8"]
         if oei:
-            c += ["--property=propulsion/engine[1]/set-running=0", "--property=fcs/feather-cmd-norm[1]=1"]
+            c += ["--initfile=cruise_oei_init", "--property=fcs/feather-cmd-norm[1]=1"]
         c += ["--property=" + p for p in props]
         r = subprocess.run(c, capture_output=True, text=True, cwd=self.root)
         j = json.loads(r.stdout)

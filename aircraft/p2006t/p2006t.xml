@@ -55,7 +55,8 @@
         published 154; cruise at 75% and 7000 ft 143.2 kt (143.5), published 145; at 65% and
         9000 ft 136.9 kt (137.2), published 135; best climb at maximum continuous power (5500
         rpm, the power a climb to altitude may hold) 1256 ft/min (1375), published 1210; one
-        engine out 337 ft/min (356), published 350. The climbs keep 1.2% of margin each: the
+        engine out 361 ft/min with the right engine stopped (cruise_oei_init; 337 with it
+        idling feathered, as the test flew it before), published 350. The climbs keep 1.2% of margin each: the
         most the two allow with an 8% loss. The service ceiling (about 19,200 ft: 437 ft/min
         at 13,440 ft, published 12,800 ft) is not met, and no defensible model meets it with
         the climbs (CeilingNeedsAPowerLapseNoPistonEngineHas, whatever the installation): a

@@ -126,9 +126,8 @@ std::vector<std::pair<std::vector<double>, FullPower>> full_power(
     << " --property=fcs/advance-cmd-norm[1]=" << advance
     << " --property=fcs/mixture-cmd-norm=1 --property=fcs/mixture-cmd-norm[1]=1"
     << " --property=fcs/throttle-cmd-norm=1 --property=fcs/throttle-cmd-norm[1]=" << (oei ? 0 : 1)
-    << (oei ? " --property=propulsion/engine[1]/set-running=0 --property=fcs/feather-cmd-norm[1]=1"
-            : "")
-    << " " << sweep << " --sweep-output=" << csv.string();
+    << (oei ? " --initfile=cruise_oei_init --property=fcs/feather-cmd-norm[1]=1" : "") << " "
+    << sweep << " --sweep-output=" << csv.string();
   const auto r = run_command(c.str(), source_dir());
   std::vector<std::pair<std::vector<double>, FullPower>> out;
   std::ifstream in(csv);
@@ -258,9 +257,20 @@ TEST(P2006TPerformance, MaxClimb1210fpmAtSeaLevel) {
 TEST(P2006TPerformance, SingleEngineClimb350fpm) {
   const std::string oei =
       "--spec=aircraft/p2006t/trim-oei.xml --property=fcs/throttle-cmd-norm[1]=0 "
-      "--property=propulsion/engine[1]/set-running=0 --property=fcs/feather-cmd-norm[1]=1";
+      "--initfile=cruise_oei_init --property=fcs/feather-cmd-norm[1]=1";
   EXPECT_TRUE(climbs(0.95 * 350, kSeaLevelFt, oei));
   EXPECT_FALSE(climbs(1.05 * 350, kSeaLevelFt, oei));
+  // The right engine is off and its propeller stopped (with cruise_init's <running> -1 and a
+  // set-running=0 it was restarted and idled, feathered, at 1570 propeller rpm and -8.7 lbf).
+  const Trim t = trim(85, kSeaLevelFt, 0.0,
+                      gear_up() + " " + oei +
+                          " --target=propulsion/engine[1]/set-running=0:1e9"
+                          " --target=propulsion/engine[1]/engine-rpm=0:1e9"
+                          " --target=propulsion/engine[1]/thrust-lbs=0:1e9");
+  EXPECT_TRUE(t.converged) << t.json;
+  EXPECT_EQ(t.value("propulsion/engine[1]/set-running"), 0.0) << t.json;
+  EXPECT_EQ(t.value("propulsion/engine[1]/engine-rpm"), 0.0) << t.json;
+  EXPECT_EQ(t.value("propulsion/engine[1]/thrust-lbs"), 0.0) << t.json;
 }
 
 // Service ceiling: the altitude where the best climb is 100 ft/min.
@@ -288,7 +298,7 @@ TEST(P2006TPerformance, DISABLED_ServiceCeiling12800ft) {
 //    governor, rpm and power are the isolated propeller's): x = f x isolated (within 0.5%: the
 //    climb angle, and so the flow through the disk, differ), min x 872 / 909 ft/min, and the
 //    model's gap best(all) - best(one out) at 5516 rpm lies in the figures' band, 782-938
-//    ft/min (measured 919).
+//    ft/min (measured 895 with the right engine stopped, cruise_oei_init).
 TEST(P2006TPerformance, ClimbFiguresNeedAnInstallationLoss) {
   const double allowed = 1.05 * 1210 - 0.95 * 350, least = 0.95 * 1210 - 1.05 * 350;
   const double f = ct_factor();
