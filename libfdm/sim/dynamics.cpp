@@ -260,7 +260,8 @@ void mass_properties(const Model& m, State& s, Matrix3d& J) {
   };
   J = e.J + parallel_axis(e.weight_lbs / kSlugToLb, e.cg_in);
   for (const auto& pm : mb.point_masses)
-    J += pm.inertia + parallel_axis(v[pm.weight] / kSlugToLb, get3(v, pm.x, pm.y, pm.z));
+    J += pm.inertia + v[pm.weight] * pm.inertia_per_lb +
+         parallel_axis(v[pm.weight] / kSlugToLb, get3(v, pm.x, pm.y, pm.z));
   J += J_tanks;
   v[k.weight] = weight;
   v[k.mass] = weight / kSlugToLb;

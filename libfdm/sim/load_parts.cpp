@@ -1,14 +1,13 @@
 #include "libfdm/sim/load_parts.h"
 
-#include "libfdm/sim/daveml_hook.h"
-#include "libfdm/model/dispersion.h"
-#include "libfdm/sim/mass_dispersion.h"
-
 #include <algorithm>
-
-#include "libfdm/parse/units.h"
 #include <cmath>
 #include <numbers>
+
+#include "libfdm/model/dispersion.h"
+#include "libfdm/parse/units.h"
+#include "libfdm/sim/daveml_hook.h"
+#include "libfdm/sim/mass_dispersion.h"
 
 namespace sortie {
 
@@ -61,8 +60,9 @@ void ModelCompiler::compile_document(const Element& root) {
     } else if (n == "output") {
       directives.push_back(el);
     } else if (n == "buoyant_forces") {
-      el.fail("<buoyant_forces> (gas cells) is not supported yet; refusing to fly this model "
-              "without them");
+      el.fail(
+          "<buoyant_forces> (gas cells) is not supported yet; refusing to fly this model "
+          "without them");
     } else if (n == "input") {
       // A socket for an external program (FlightGear, a GUI): nothing to do in a batch run,
       // which is how JSBSim's batch executable treats it when no client connects.
@@ -144,6 +144,36 @@ void dispersible_location(Model& m, const Element& loc, const char* context, Pro
   }
 }
 
+// The own inertia of a <pointmass> <form> per pound of its weight, about the point's axes with
+// the shape's axis along body x (JSBSim's FGMassBalance::PointMass::CalculateShapeInertia):
+// tube (thin shell) m r^2 and m (6 r^2 + l^2) / 12, solid cylinder m r^2 / 2 and
+// m (3 r^2 + l^2) / 12, sphere (thin shell) 2 m r^2 / 3, ball (solid) 2 m r^2 / 5.
+Eigen::Matrix3d shape_inertia_per_lb(const Element& form) {
+  constexpr double kSlugToLb = 32.174049;  // JSBSim's slugtolb
+  const std::string shape = form.attr_or("shape", "");
+  const double r = form.child_number_in_or("radius", "FT", 0.0);
+  const double l = form.child_number_in_or("length", "FT", 0.0);
+  const double m = 1.0 / kSlugToLb;  // slugs in one pound
+  double axial = 0.0, transverse = 0.0;
+  if (shape == "tube") {
+    axial = m * r * r;
+    transverse = m * (6.0 * r * r + l * l) / 12.0;
+  } else if (shape == "cylinder") {
+    axial = m * r * r / 2.0;
+    transverse = m * (3.0 * r * r + l * l) / 12.0;
+  } else if (shape == "sphere") {
+    axial = transverse = 2.0 * m * r * r / 3.0;
+  } else if (shape == "ball") {
+    axial = transverse = 2.0 * m * r * r / 5.0;
+  } else {
+    form.fail("<form shape=\"" + shape +
+              "\"> is not a point-mass shape (tube, cylinder, sphere, ball)");
+  }
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+  I.diagonal() << axial, transverse, transverse;
+  return I;
+}
+
 }  // namespace
 
 void ModelCompiler::mass_balance(const Element& el) {
@@ -179,7 +209,8 @@ void ModelCompiler::mass_balance(const Element& el) {
     p.z = m.props.define("inertia/pointmass-location-Z-inches" + idx, kReadWrite, 0.0, pm->loc);
     const double w = pm->child_number_in("weight", "LBS");
     m.props.set_initial(p.weight, w);
-    record_dispersion(m.props, *pm->child("weight"), "mass_balance/pointmass/weight", p.weight, w, "LBS");
+    record_dispersion(m.props, *pm->child("weight"), "mass_balance/pointmass/weight", p.weight, w,
+                      "LBS");
     const Element* loc = pm->child("location");
     if (!loc) pm->fail("<pointmass> needs a <location>");
     const Eigen::Vector3d r = read_location(*loc, "IN");
@@ -188,9 +219,10 @@ void ModelCompiler::mass_balance(const Element& el) {
     m.props.set_initial(p.z, r[2]);
     PropId xyz[3] = {p.x, p.y, p.z};
     dispersible_location(m, *loc, "mass_balance/pointmass/location", xyz, r, true);
-    if (pm->child("form")) pm->child("form")->fail("<form> point-mass shapes are not supported yet");
+    if (const Element* form = pm->child("form")) p.inertia_per_lb = shape_inertia_per_lb(*form);
     p.inertia.diagonal() << pm->child_number_in_or("ixx", "SLUG*FT2", 0.0),
-        pm->child_number_in_or("iyy", "SLUG*FT2", 0.0), pm->child_number_in_or("izz", "SLUG*FT2", 0.0);
+        pm->child_number_in_or("iyy", "SLUG*FT2", 0.0),
+        pm->child_number_in_or("izz", "SLUG*FT2", 0.0);
     mb.point_masses.push_back(p);
     ++i;
   }

@@ -22,6 +22,9 @@ struct PointMass {
   PropId weight = kNoProp;                            // [lbs], writable
   PropId x = kNoProp, y = kNoProp, z = kNoProp;       // structural location [in], writable
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // own inertia [slug*ft^2]
+  // A <form> shape's own inertia per pound of its (writable) weight [slug*ft^2/lbs]: JSBSim
+  // recomputes the shape inertia whenever the weight is set.
+  Eigen::Matrix3d inertia_per_lb = Eigen::Matrix3d::Zero();
 };
 
 struct MassBalance {
@@ -43,13 +46,13 @@ enum class MomentAxes { kBody, kStability, kWind };
 struct Aerodynamics {
   AeroAxes force_axes = AeroAxes::kBodyXYZ;
   MomentAxes moment_axes = MomentAxes::kBody;
-  std::vector<Function> force[3];   // native force axes, summed
-  std::vector<Function> moment[3];  // native moment axes, summed
-  std::vector<Function> functions;  // other named functions in <aerodynamics>, run first
+  std::vector<Function> force[3];        // native force axes, summed
+  std::vector<Function> moment[3];       // native moment axes, summed
+  std::vector<Function> functions;       // other named functions in <aerodynamics>, run first
   std::vector<Function> force_at_cg[3];  // apply_at_cg="true": no moment transfer
-  Expr rp_shift;                    // <aero_ref_pt_shift_x> [fraction of the chord]
+  Expr rp_shift;                         // <aero_ref_pt_shift_x> [fraction of the chord]
   bool has_rp_shift = false;
-  double hyst_min_rad = 0.0;        // <hysteresis_limits> (both zero: no hysteresis)
+  double hyst_min_rad = 0.0;  // <hysteresis_limits> (both zero: no hysteresis)
   double hyst_max_rad = 0.0;
 };
 
@@ -86,7 +89,7 @@ struct Model {
     Function fn;
   };
   std::vector<AtmosphereOverride> atmosphere_functions;
-  SystemsModel systems;                    // FCS, autopilot and <system> channels
+  SystemsModel systems;  // FCS, autopilot and <system> channels
   PropulsionModel propulsion;
   GroundModel ground;
   WindsModel winds;
