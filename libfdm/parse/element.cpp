@@ -85,8 +85,8 @@ Element parse_xml_string(std::string_view xml, const std::string& display_name) 
   if (XML_Parse(parser.get(), xml.data(), static_cast<int>(xml.size()), XML_TRUE) ==
       XML_STATUS_ERROR) {
     int line = static_cast<int>(XML_GetCurrentLineNumber(parser.get()));
-    throw LoadError({display_name, line},
-                    std::string("malformed XML: ") + XML_ErrorString(XML_GetErrorCode(parser.get())));
+    throw LoadError({display_name, line}, std::string("malformed XML: ") +
+                                              XML_ErrorString(XML_GetErrorCode(parser.get())));
   }
   if (!ctx.have_root) throw LoadError({display_name, 1}, "XML document has no root element");
   return std::move(ctx.root);
@@ -162,6 +162,9 @@ std::vector<double> Element::numbers() const {
 
 double Element::number_in(std::string_view target_unit) const {
   double v = number();
+  // No target unit: JSBSim reads the number with FindElementValueAsNumber, which never looks at
+  // unit= (eng_PegasusXc's <starter-torque unit="LB*FT">, a unit JSBSim does not know).
+  if (target_unit.empty()) return v;
   const auto* u = attr("unit");
   if (!u || u->empty()) return v;
   return convert_units(v, *u, target_unit, loc);

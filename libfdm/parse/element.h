@@ -31,7 +31,9 @@ struct Element {
   std::string trimmed_text() const;       // text with surrounding white space removed
   double number() const;                  // text as one number
   std::vector<double> numbers() const;    // text as white-space separated numbers
-  // Text as a number, converted from this element's unit= attribute (if any) to `target`.
+  // Text as a number, converted from this element's unit= attribute (if any) to `target`. An
+  // empty `target` reads the number as it is and ignores unit= (JSBSim's
+  // FindElementValueAsNumber).
   double number_in(std::string_view target_unit) const;
   // Child's number converted to target unit; throws naming this element when absent.
   double child_number_in(std::string_view child_name, std::string_view target_unit) const;
