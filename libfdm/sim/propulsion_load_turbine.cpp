@@ -103,8 +103,8 @@ void load_turbine(ModelCompiler& mc, const Element& el, int index, EngineModel& 
     el.fail("a turbine engine needs IdleThrust and MilThrust functions");
   if (t.augmented == 1 && t.aug_thrust == kNoProp)
     el.fail("an augmented turbine engine needs an AugThrust function");
-  if (t.injected == 1 && t.injection_fn == kNoProp)
-    el.fail("an injected turbine engine needs an Injection function");
+  // An injected engine without an Injection function (GE-CF6-80C2-B1F) loads in JSBSim, which
+  // only reads the function once water injection is commanded; there its thrust factor is 1.
   read_number_or_function(mc, el.child("tsfc"), index, t.tsfc, t.tsfc_fn, t.tsfc_is_fn);
   read_number_or_function(mc, el.child("atsfc"), index, t.atsfc, t.atsfc_fn, t.atsfc_is_fn);
   const double bpr = t.bypass_ratio;

@@ -54,6 +54,12 @@ double off(const TurbineModel& t, EngineState& s, const EngineInputs& in) {
   return 0.0;
 }
 
+// The Injection function's thrust factor; 1 for an injected engine that has none (JSBSim would
+// dereference a null lookup there).
+double injection_factor(const TurbineModel& t, const double* v) {
+  return t.injection_fn == kNoProp ? 1.0 : v[t.injection_fn];
+}
+
 double atsfc(const TurbineModel& t, const EngineInputs& in) {
   return t.atsfc_is_fn ? t.atsfc_fn.eval(in.v, *in.rng) : t.atsfc;
 }
@@ -107,7 +113,7 @@ double run(const TurbineModel& t, EngineState& s, const EngineInputs& in, const 
   if (t.injected == 1 && s.injection && s.inj_water_norm > 0.0) {
     s.inj_timer += dt;
     if (s.inj_timer < t.injection_time) {
-      thrust = thrust * v[t.injection_fn];
+      thrust = thrust * injection_factor(t, v);
       s.inj_water_norm = 1.0 - s.inj_timer / t.injection_time;
     } else {
       s.injection = false;
@@ -193,7 +199,7 @@ double trim(const TurbineModel& t, EngineState& s, const double* v) {
     const double tdiff = t.max_thrust * v[t.aug_thrust] - thrust;
     thrust += tdiff * std::min(s.augment_cmd, 1.0);
   }
-  if (t.injected == 1 && s.injection) thrust = thrust * v[t.injection_fn];
+  if (t.injected == 1 && s.injection) thrust = thrust * injection_factor(t, v);
   return thrust;
 }
 
