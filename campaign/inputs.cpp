@@ -78,7 +78,9 @@ std::vector<fs::path> find_input_files(const CampaignSpec& spec, fs::path* init_
   const fs::path aircraft_dir = root / "aircraft" / aircraft;
   add_file(fs::weakly_canonical(aircraft_dir / (aircraft + ".xml")), root, aircraft_dir, out, seen);
   if (!init.empty()) {
-    const fs::path ip = fs::weakly_canonical(aircraft_dir / (init + ".xml"));
+    fs::path ip = aircraft_dir / init;  // ".xml" only when it has no extension, as JSBSim
+    if (!ip.has_extension()) ip += ".xml";
+    ip = fs::weakly_canonical(ip);
     if (init_file) *init_file = ip;
     add_file(ip, root, aircraft_dir, out, seen);
   }

@@ -156,7 +156,10 @@ Simulation Simulation::load(const RunOptions& o) {
   sim.ic_env_ = make_ic_environment(m.planet);
   sim.ic_ = InitialConditions::at_rest(m.planet);
   if (!init.empty()) {
-    sim.xml_->push_back(read_root(src.folder / (init + ".xml"), "initialize"));
+    // FGXMLFileRead::LoadXMLDocument appends ".xml" only to a name without an extension.
+    fs::path init_file = src.folder / init;
+    if (!init_file.has_extension()) init_file += ".xml";
+    sim.xml_->push_back(read_root(init_file, "initialize"));
     sim.ic_ = parse_initial_conditions(sim.xml_->back(), sim.ic_env_);
   }
   if (sim.script_) {
