@@ -75,8 +75,15 @@ void apply_initial_conditions(const Model& m, const InitialConditions& ic, State
 
 namespace {
 
+// FGXMLFileRead::LoadXMLDocument: ".xml" is appended to a file name without an extension (a
+// script, an initialization file, a --logdirectivefile).
+fs::path xml_file_name(fs::path file) {
+  if (!file.has_extension()) file += ".xml";
+  return file;
+}
+
 Element read_root(const fs::path& file, const char* expected) {
-  Element e = parse_xml_file(file);
+  Element e = parse_xml_file(xml_file_name(file));
   if (e.name != expected)
     e.fail("<" + e.name + "> found where <" + std::string(expected) + "> was expected");
   return e;
@@ -156,10 +163,7 @@ Simulation Simulation::load(const RunOptions& o) {
   sim.ic_env_ = make_ic_environment(m.planet);
   sim.ic_ = InitialConditions::at_rest(m.planet);
   if (!init.empty()) {
-    // FGXMLFileRead::LoadXMLDocument appends ".xml" only to a name without an extension.
-    fs::path init_file = src.folder / init;
-    if (!init_file.has_extension()) init_file += ".xml";
-    sim.xml_->push_back(read_root(init_file, "initialize"));
+    sim.xml_->push_back(read_root(src.folder / init, "initialize"));
     sim.ic_ = parse_initial_conditions(sim.xml_->back(), sim.ic_env_);
   }
   if (sim.script_) {

@@ -1,6 +1,7 @@
-// The initialization file name: ".xml" is appended only when the name has no extension
-// (JSBSim's FGXMLFileRead::LoadXMLDocument), so initialize="ic.xml" and --initfile=ic.xml
-// name ic.xml, not ic.xml.xml. The deck is written inline here.
+// File names of the initialization file, the script and --logdirectivefile: ".xml" is appended
+// only when the name has no extension (JSBSim's FGXMLFileRead::LoadXMLDocument), so
+// initialize="ic.xml" names ic.xml, not ic.xml.xml, and "scripts/s" names scripts/s.xml. The
+// deck is written inline here.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -51,6 +52,19 @@ TEST(LoadInitfile, NameWithExtensionIsTakenAsIs) {
   RunOptions s;
   s.root = root;
   s.script = "scripts/s.xml";
+  EXPECT_NEAR(altitude_after_ic(s), 1234.0, 1e-6);
+}
+
+// The same rule for the script and a --logdirectivefile: "scripts/s" names scripts/s.xml.
+TEST(LoadInitfile, ScriptAndDirectiveWithoutExtensionGetXml) {
+  const auto root = deck();
+  test::write_file(root / "out.xml",
+                   "<output name=\"o.csv\" type=\"CSV\" rate=\"1\">"
+                   "<property>position/h-sl-ft</property></output>\n");
+  RunOptions s;
+  s.root = root;
+  s.script = "scripts/s";
+  s.logdirectives = {"out"};
   EXPECT_NEAR(altitude_after_ic(s), 1234.0, 1e-6);
 }
 
