@@ -37,7 +37,7 @@ void ModelCompiler::compile_document(const Element& root) {
   included.reserve(64);  // references into `included` must stay valid
   for (const auto& el : root.children) {
     const std::string& n = el.name;
-    if (n == "fileheader") continue;
+    if (n == "fileheader" || is_documentation(el)) continue;
     if (n == "planet") {
       m.planet = parse_planet(el);
     } else if (n == "metrics") {

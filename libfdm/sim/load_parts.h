@@ -31,6 +31,11 @@ struct ModelCompiler {
 
 // Helpers shared by the section compilers.
 Eigen::Vector3d read_location(const Element& loc, const char* unit);
+
+// <documentation> and <description>: free text JSBSim skips wherever a section allows it.
+inline bool is_documentation(const Element& el) {
+  return el.name == "documentation" || el.name == "description";
+}
 void set_initial(Model& m, PropId id, double value);
 
 }  // namespace sortie

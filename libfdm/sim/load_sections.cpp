@@ -108,7 +108,7 @@ void ModelCompiler::aerodynamics(const Element& el) {
       if (!fn) c.fail("<aero_ref_pt_shift_x> needs a <function>");
       a.rp_shift = fc.compile(*fn);
       a.has_rp_shift = true;
-    } else if (c.name != "property") {
+    } else if (c.name != "property" && !is_documentation(c)) {
       c.fail("unknown element <" + c.name + "> in <aerodynamics>");
     }
   }
@@ -117,7 +117,7 @@ void ModelCompiler::aerodynamics(const Element& el) {
 void ModelCompiler::external_reactions(const Element& el) {
   declare_properties(el);
   for (const auto& c : el.children) {
-    if (c.name == "property") continue;
+    if (c.name == "property" || is_documentation(c)) continue;
     if (c.name != "force" && c.name != "moment")
       c.fail("unknown element <" + c.name + "> in <external_reactions>");
     ExternalForce f;
