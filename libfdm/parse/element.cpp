@@ -162,6 +162,9 @@ std::vector<double> Element::numbers() const {
 
 double Element::number_in(std::string_view target_unit) const {
   double v = number();
+  // No target unit: JSBSim reads the number with FindElementValueAsNumber, which never looks at
+  // unit= (eng_PegasusXc's <starter-torque unit="LB*FT">, a unit JSBSim does not know).
+  if (target_unit.empty()) return v;
   const auto* u = attr("unit");
   if (!u || u->empty()) return v;
   return convert_units(v, *u, target_unit, loc);

@@ -28,6 +28,8 @@ constexpr double kKtsToFps = 1.6878098571;
 constexpr double kLbsFt2ToNm2 = 14.5939 / (1.0 / kMtoFt);
 
 // Each forward entry is followed by its inverse computed as 1/factor, as JSBSim does.
+// The macro confuses clang-format 14 (it reads the products as pointer declarations).
+// clang-format off
 #define SORTIE_PAIR(a, b, f) UnitPair{a, b, (f)}, UnitPair{b, a, 1.0 / (f)}
 constexpr std::array kUnitTable = {
     // Length
@@ -107,6 +109,7 @@ constexpr std::array kUnitTable = {
     UnitPair{"R", "R", 1.0},
     UnitPair{"DEGR", "DEGR", 1.0},
 };
+// clang-format on
 #undef SORTIE_PAIR
 
 }  // namespace
@@ -126,12 +129,11 @@ std::optional<double> unit_factor(std::string_view from, std::string_view to) {
 
 double convert_units(double value, std::string_view from, std::string_view to,
                      const SourceLoc& where) {
-  if (!is_known_unit(from))
-    throw LoadError(where, "unknown unit \"" + std::string(from) + "\"");
+  if (!is_known_unit(from)) throw LoadError(where, "unknown unit \"" + std::string(from) + "\"");
   auto f = unit_factor(from, to);
   if (!f)
-    throw LoadError(where, "unit \"" + std::string(from) + "\" cannot be converted to " +
-                               std::string(to));
+    throw LoadError(where,
+                    "unit \"" + std::string(from) + "\" cannot be converted to " + std::string(to));
   return value * *f;
 }
 

@@ -22,6 +22,9 @@ struct PointMass {
   PropId weight = kNoProp;                            // [lbs], writable
   PropId x = kNoProp, y = kNoProp, z = kNoProp;       // structural location [in], writable
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // own inertia [slug*ft^2]
+  // A <form> shape's own inertia per pound of its (writable) weight [slug*ft^2/lbs]: JSBSim
+  // recomputes the shape inertia whenever the weight is set.
+  Eigen::Matrix3d inertia_per_lb = Eigen::Matrix3d::Zero();
 };
 
 struct MassBalance {
